@@ -55,6 +55,16 @@ std::string algorithmList() {
   return s;
 }
 
+std::string optionSummary(const AlgorithmEntry& entry) {
+  Options none;
+  entry.create(none);
+  std::string s;
+  for (const Options::Declared& d : none.declared())
+    s += (s.empty() ? "" : ", ") + d.key + "=" + (d.accepted.empty() ? "VALUE" : d.accepted) + " (default " +
+         d.fallback + ")";
+  return s.empty() ? "none" : s;
+}
+
 std::unique_ptr<Renderer> createRenderer(std::string_view key, Options options) {
   const AlgorithmEntry* a = findAlgorithm(key);
   if (!a) throw InputError("--algorithm: unknown algorithm '" + std::string(key) + "' (" + algorithmList() + ")");

@@ -1,7 +1,6 @@
 // umvr demo: the main job on the built-in default scene (`make run`): render it with every
 // registered algorithm, write the images, and print one line per algorithm with its time,
 // peak heap and largest difference to the reference.
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -11,6 +10,7 @@
 #include "commands.h"
 #include "json_report.h"
 #include "scene.h"
+#include "timed_frame.h"
 
 namespace umvr {
 namespace {
@@ -31,7 +31,6 @@ void addDemoCommand(CLI::App& root, CommandList& commands) {
   addViewOptions(*app, args->scene);
   app->add_option("--threads", args->threads, "Render threads")->check(CLI::Range(1, 256))->capture_default_str();
   commands.emplace_back(app, [args]() {
-    using Clock = std::chrono::steady_clock;
     const Mesh mesh = loadSceneMesh(args->scene);
     const View view = buildView(args->scene, mesh);
     const Integrator integrator = buildIntegrator(args->scene, mesh);
@@ -52,28 +51,20 @@ void addDemoCommand(CLI::App& root, CommandList& commands) {
       auto renderer = createRenderer(entry.key, Options{});
       renderer->setThreads(args->threads);
       if (mesh.cellType == CellType::Hex && !renderer->capabilities().hexes) continue;
-      const auto t0 = Clock::now();
-      renderer->prepare(mesh, memory);
-      const auto t1 = Clock::now();
-      Image image(view.imageWidth, view.imageHeight);
-      FrameStats stats;
-      renderer->render(view, integrator, image, stats);
-      const auto t2 = Clock::now();
+      const TimedFrame frame = prepareAndRender(*renderer, mesh, memory, view, integrator);
       const std::string base = args->outDir + "/" + std::string(entry.key);
-      image.write(base + ".png");
-      image.write(base + ".exr");
-      if (entry.key == "reference") referenceImage = image;
-      const double diff = maxAbsDifference(image, referenceImage);
-      const double prepareSeconds = std::chrono::duration<double>(t1 - t0).count();
-      const double renderSeconds = std::chrono::duration<double>(t2 - t1).count();
-      std::printf("%-10s %12.4f %12.4f %14.3f %12.3g %llu\n", std::string(entry.key).c_str(), prepareSeconds,
-                  renderSeconds, memory.peakBytes() / 1e6, diff, (unsigned long long)stats.unresolvedPixels);
+      frame.image.write(base + ".png");
+      frame.image.write(base + ".exr");
+      if (entry.key == "reference") referenceImage = frame.image;
+      const double diff = maxAbsDifference(frame.image, referenceImage);
+      std::printf("%-10s %12.4f %12.4f %14.3f %12.3g %llu\n", std::string(entry.key).c_str(), frame.prepareSeconds,
+                  frame.renderSeconds, memory.peakBytes() / 1e6, diff, (unsigned long long)frame.stats.unresolvedPixels);
       std::fflush(stdout);
-      summary["algorithms"][std::string(entry.key)] = {{"prepareSeconds", prepareSeconds},
-                                                        {"renderSeconds", renderSeconds},
+      summary["algorithms"][std::string(entry.key)] = {{"prepareSeconds", frame.prepareSeconds},
+                                                        {"renderSeconds", frame.renderSeconds},
                                                         {"peakHeapBytes", memory.peakBytes()},
                                                         {"maxAbsDiffToReference", diff},
-                                                        {"frame", toJson(stats)}};
+                                                        {"frame", toJson(frame.stats)}};
     }
     writeFileAtomic(args->outDir + "/summary.json", summary.dump(2) + "\n");
     std::printf("images and summary.json in %s/\n", args->outDir.c_str());

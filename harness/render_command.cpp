@@ -1,5 +1,4 @@
 // umvr render: the contract every script and test uses (one frame of one algorithm).
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 
@@ -9,6 +8,7 @@
 #include "commands.h"
 #include "json_report.h"
 #include "scene.h"
+#include "timed_frame.h"
 
 namespace umvr {
 
@@ -26,13 +26,12 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--algorithm", args->algorithm, "Algorithm: " + algorithmList())->required();
   addMeshOptions(*app, args->scene);
   addViewOptions(*app, args->scene);
-  app->add_option("--option", args->options, "Algorithm option KEY=VALUE (repeatable), e.g. precision=float");
+  app->add_option("--option", args->options, algorithmOptionHelp());
   app->add_option("--threads", args->threads, "Render threads")->check(CLI::Range(1, 256))->capture_default_str();
   app->add_option("--out", args->out, "Output image (.png 8-bit straight alpha; .exr/.pfm/.tif float premultiplied)")
       ->required();
   app->add_option("--stats", args->stats, "Write timings, memory and frame statistics as JSON");
   commands.emplace_back(app, [args]() {
-    using Clock = std::chrono::steady_clock;
     // Validate everything cheap before any heavy work, so a bad option leaves no output.
     if (!isImageExtension(args->out))
       throw InputError("--out: unknown image extension in '" + args->out + "' (png, exr, pfm, tif)");
@@ -47,33 +46,26 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
     const View view = buildView(args->scene, mesh);
     const Integrator integrator = buildIntegrator(args->scene, mesh);
 
-    const auto t0 = Clock::now();
-    renderer->prepare(mesh, memory);
-    const auto t1 = Clock::now();
-    Image image(view.imageWidth, view.imageHeight);
-    FrameStats stats;
-    renderer->render(view, integrator, image, stats);
-    const auto t2 = Clock::now();
-    image.write(args->out);
-    const double prepareSeconds = std::chrono::duration<double>(t1 - t0).count();
-    const double renderSeconds = std::chrono::duration<double>(t2 - t1).count();
+    const TimedFrame frame = prepareAndRender(*renderer, mesh, memory, view, integrator);
+    frame.image.write(args->out);
     if (!args->stats.empty()) {
       nlohmann::json j = {{"algorithm", args->algorithm},
                           {"mesh", mesh.label},
                           {"size", {view.imageWidth, view.imageHeight}},
                           {"integrator", integratorName(integrator.kind())},
                           {"threads", args->threads},
-                          {"prepareSeconds", prepareSeconds},
-                          {"renderSeconds", renderSeconds},
+                          {"prepareSeconds", frame.prepareSeconds},
+                          {"renderSeconds", frame.renderSeconds},
                           {"memory", toJson(renderer->memory())},
                           {"heap", toJson(memory)},
-                          {"imageBytes", image.bytes()},
-                          {"frame", toJson(stats)},
+                          {"imageBytes", frame.image.bytes()},
+                          {"frame", toJson(frame.stats)},
                           {"context", buildContext()}};
       writeFileAtomic(args->stats, j.dump(2) + "\n");
     }
-    std::cerr << args->algorithm << ": prepare " << prepareSeconds << " s, render " << renderSeconds
-              << " s, peak heap " << memory.peakBytes() << " B, unresolved " << stats.unresolvedPixels << "\n";
+    std::cerr << args->algorithm << ": prepare " << frame.prepareSeconds << " s, render "
+              << frame.renderSeconds << " s, peak heap " << memory.peakBytes() << " B, unresolved "
+              << frame.stats.unresolvedPixels << "\n";
     return 0;
   });
 }

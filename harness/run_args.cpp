@@ -9,7 +9,7 @@ void addRunOptions(CLI::App& app, RunArgs& a) {
   app.add_option("--dataset", a.dataset, "Dataset name recorded in the result (label only)");
   addMeshOptions(app, a.scene);
   addViewOptions(app, a.scene);
-  app.add_option("--option", a.options, "Algorithm option KEY=VALUE (repeatable)");
+  app.add_option("--option", a.options, algorithmOptionHelp());
   app.add_option("--threads", a.threads, "Render threads")->check(CLI::Range(1, 256))->capture_default_str();
   app.add_option("--repeat", a.repeat, "Frames rendered; median and min kept")->check(CLI::Range(1, 1000))
       ->capture_default_str();

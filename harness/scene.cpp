@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "../algorithms/common/error.h"
+#include "../algorithms/common/registry.h"
 #include "../algorithms/common/synthetic.h"
 
 namespace umvr {
@@ -35,6 +36,12 @@ void addMeshOptions(CLI::App& app, SceneArgs& a) {
   app.add_option("--q", a.qFile, "PLOT3D solution (Q) file; makes --mesh a PLOT3D XYZ grid");
   app.add_option("--scalar", a.scalar, "VTK point array, or PLOT3D density|velocity|q0..q4");
   app.add_option("--split", a.split, "PLOT3D cells: 5 (5 tets per hex, default) or hex");
+}
+
+std::string algorithmOptionHelp() {
+  std::string help = "Algorithm option KEY=VALUE (repeatable); each algorithm's:";
+  for (const AlgorithmEntry& entry : algorithms()) help += "\n  " + std::string(entry.key) + ": " + optionSummary(entry);
+  return help;
 }
 
 void addViewOptions(CLI::App& app, SceneArgs& a) {

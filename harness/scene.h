@@ -29,6 +29,8 @@ struct SceneArgs {
 
 void addMeshOptions(CLI::App& app, SceneArgs& args);
 void addViewOptions(CLI::App& app, SceneArgs& args);
+// Help of --option: each registered algorithm's options, defaults and accepted values.
+std::string algorithmOptionHelp();
 
 // Load or generate the mesh (throws InputError).
 Mesh loadSceneMesh(const SceneArgs& args);

@@ -8,7 +8,8 @@
 #   make plots           every figure -> plots/out/*.png, *.svg
 # Variables: SMALL=1 (quick: check-images 128^2, speed-vs-error 256^2 with one repeat),
 # DATASETS="blunt spx" (subset, in this order), ALGORITHMS="vfray meray", REUSE=1 (check-images:
-# keep images already rendered at the same size), NO_DATA=1 (do not run
+# keep images already rendered at the same size; speed-vs-error: keep configurations already
+# measured at the same size and repeat count, so an interrupted run resumes), NO_DATA=1 (do not run
 # `make datasets` / `make hardcases` first).
 
 ACC_UMVR  = UMVR=$(abspath $(UMVR))
@@ -31,7 +32,7 @@ check-images: build accuracy-data
 	  $(if $(DATASETS),--datasets $(DATASETS)) $(if $(REUSE),--reuse) $(ACC_ALGOS)
 
 speed-vs-error: build accuracy-data
-	$(ACC_UMVR) $(PY) harness/accuracy/speed_vs_error.py $(if $(SMALL),--size 256 --repeat 1) \
+	$(ACC_UMVR) $(PY) harness/accuracy/speed_vs_error.py $(if $(SMALL),--size 256 --repeat 1) $(if $(REUSE),--reuse) \
 	  $(if $(DATASETS),--datasets $(DATASETS)) $(ACC_ALGOS)
 	$(PY) plots/plot_speed_vs_error.py
 

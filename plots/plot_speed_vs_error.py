@@ -4,6 +4,8 @@ dataset and error measure (RMS, max), render time on x, error against reference+
 (log-log), one marker per configuration (colour = algorithm, shape = integrator, hollow =
 float precision), and the Pareto front (no configuration both faster and more accurate)
 drawn as a step line. An error of exactly 0 is drawn at the floor of the axis and labelled.
+Time is the median render CPU time (renderCpuSeconds) when every row has it, the steadier
+figure on a shared machine, else the median wall clock (renderSeconds); the axis says which.
 Output: plots/out/speed-vs-error.png/.svg.
 """
 import csv
@@ -26,17 +28,22 @@ def read_rows(path):
     if not reader.fieldnames or any(c not in reader.fieldnames for c in REQUIRED):
         fail(f"malformed input {path}: header must contain {', '.join(REQUIRED)}; got {reader.fieldnames}")
     rows = []
+    cpu = "renderCpuSeconds" in reader.fieldnames
     for n, r in enumerate(reader, 2):
         if r["status"] != "ok":
             continue
         try:
-            r["t"], r["rms"], r["max"] = float(r["renderSeconds"]), float(r["rmsError"]), float(r["maxError"])
+            r["wall"], r["rms"], r["max"] = float(r["renderSeconds"]), float(r["rmsError"]), float(r["maxError"])
+            r["cpu"] = float(r["renderCpuSeconds"]) if cpu and r["renderCpuSeconds"] != "" else None
         except ValueError:
             fail(f"malformed input {path}: data row {n} has a non-numeric time or error: {r}")
         rows.append(r)
     if not rows:
         fail(f"missing input: {path} has no successful configuration")
-    return rows
+    clock = "cpu" if all(r["cpu"] is not None for r in rows) else "wall"
+    for r in rows:
+        r["t"] = r[clock]
+    return rows, clock
 
 
 def pareto(points):
@@ -51,7 +58,7 @@ def pareto(points):
 
 def main():
     args = parse_args(__doc__)
-    rows = read_rows(Path(args.results) / "speed-vs-error.csv")
+    rows, clock = read_rows(Path(args.results) / "speed-vs-error.csv")
     plt = pyplot()
     datasets = sorted({r["dataset"] for r in rows})
     fig, axes = plt.subplots(2, len(datasets), figsize=(5.5 * len(datasets), 8), squeeze=False)
@@ -72,7 +79,7 @@ def main():
                 ax.text(ax.get_xlim()[0], FLOOR, " error 0", va="bottom", fontsize=7, color="grey")
             ax.set_xscale("log")
             ax.set_yscale("log")
-            ax.set_xlabel("render seconds (one thread, median)")
+            ax.set_xlabel(f"render {'CPU' if clock == 'cpu' else 'wall'} seconds (one thread, median)")
             ax.set_ylabel(f"{label} vs reference+exact")
             ax.set_title(f"{ds} at {rs[0]['size']}²: {label}")
             ax.grid(True, which="both", alpha=0.3)

@@ -8,7 +8,7 @@ endif()
 # The bad-input corpus (tests/data/bad) and the CLI's handling of bad files and options; it
 # runs the built umvr binary, and lists the corpus at test discovery (so it needs the source
 # dir compiled in: discovery does not get ctest's environment).
-umvr_test(bad_input_test SOURCES bad_input_test.cpp LIBS umvr_common)
+umvr_test(bad_input_test SOURCES bad_input_test.cpp LIBS umvr_algorithms)
 target_compile_definitions(bad_input_test PRIVATE UMVR_BIN="$<TARGET_FILE:umvr>"
                            UMVR_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
 add_dependencies(bad_input_test umvr)

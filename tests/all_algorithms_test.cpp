@@ -2,6 +2,7 @@
 // new algorithm is covered the moment it is registered.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.h"
@@ -23,6 +24,28 @@ std::vector<std::string> keys() {
 
 TEST_P(EveryAlgorithm, RejectsAnUnknownOption) {
   EXPECT_THROW(createRenderer(GetParam(), Options::parse({"no-such-option=1"})), InputError);
+}
+
+// The options `umvr render --help` lists are the ones the algorithm takes: each listed value
+// is accepted, and a value outside a listed set is rejected.
+TEST_P(EveryAlgorithm, ListedOptionsAreAccepted) {
+  Options none;
+  findAlgorithm(GetParam())->create(none);
+  for (const Options::Declared& d : none.declared()) {
+    EXPECT_NO_THROW(createRenderer(GetParam(), Options::parse({d.key + "=" + d.fallback}))) << d.key;
+    if (d.accepted.find('|') == std::string::npos) continue;
+    std::size_t start = 0;
+    while (start <= d.accepted.size()) {
+      const std::size_t bar = std::min(d.accepted.find('|', start), d.accepted.size());
+      const std::string value = d.accepted.substr(start, bar - start);
+      EXPECT_NO_THROW(createRenderer(GetParam(), Options::parse({d.key + "=" + value}))) << d.key << "=" << value;
+      start = bar + 1;
+    }
+    EXPECT_THROW(createRenderer(GetParam(), Options::parse({d.key + "=not-a-listed-value"})), InputError) << d.key;
+  }
+  const std::string summary = optionSummary(*findAlgorithm(GetParam()));
+  for (const Options::Declared& d : none.declared())
+    EXPECT_NE(summary.find(d.key + "=" + d.accepted), std::string::npos) << summary;
 }
 
 // memory() is computed by the algorithm from its own containers; the CountingResource saw

@@ -15,6 +15,7 @@
 
 #include "common/error.h"
 #include "common/mesh_io.h"
+#include "common/registry.h"
 #include "common/transfer_function.h"
 
 extern char** environ;
@@ -80,8 +81,15 @@ TEST(BadCorpus, HasTheIssueCases) {
 
 struct CliRun {
   int status = -1;
-  std::string err;
+  std::string err, out;
 };
+
+std::string readFile(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
 
 CliRun runUmvr(const std::vector<std::string>& args) {
   const fs::path dir = fs::path(::testing::TempDir()) / ("umvr_bad_cli_" + std::to_string(::getpid()));
@@ -104,10 +112,8 @@ CliRun runUmvr(const std::vector<std::string>& args) {
     r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
   posix_spawn_file_actions_destroy(&actions);
-  std::ifstream f(errPath);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  r.err = ss.str();
+  r.err = readFile(errPath);
+  r.out = readFile(outPath);
   return r;
 }
 
@@ -166,6 +172,17 @@ TEST_F(Cli, BadOptions) {
   expectRejected(render({"--tf", bad("tf_unsorted.tf")}), "tf_unsorted.tf");
   expectRejected(render({"--tf", bad("tf_negative_tau.tf")}), "tf_negative_tau.tf");
   expectRejected(render({"--tf", "/no/such/tf.txt"}), "/no/such/tf.txt");
+}
+
+// The help lists every registered algorithm's options as the algorithm itself declares them.
+TEST_F(Cli, HelpListsEachAlgorithmsOptions) {
+  for (const char* command : {"render", "run"}) {
+    const CliRun r = runUmvr({command, "--help"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    for (const AlgorithmEntry& entry : algorithms())
+      EXPECT_NE(r.out.find(std::string(entry.key) + ": " + optionSummary(entry)), std::string::npos)
+          << command << " --help lacks " << entry.key << "'s options:\n" << r.out;
+  }
 }
 
 // CLI11's own parse errors (an unknown flag) print its message and a "Run with --help" hint.

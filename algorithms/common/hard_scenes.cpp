@@ -1,6 +1,7 @@
 #include "hard_scenes.h"
 
 #include <cmath>
+#include <string>
 
 #include "synthetic.h"
 
@@ -28,11 +29,6 @@ TransferFunction tfFor(const Mesh& m, double lengthScale) {
   return TransferFunction::preset("default", lo, hi, lengthScale);
 }
 
-HardScene scene(std::string name, std::string tests, Mesh m, View v, bool degenerate, double tauScale = 1.0) {
-  TransferFunction tf = tfFor(m, m.bounds().diagonal() / tauScale);
-  return {std::move(name), std::move(tests), std::move(m), v, std::move(tf), degenerate};
-}
-
 Mesh nonPlanarHex(int n) {
   GridSpec s;
   s.nx = s.ny = s.nz = n;
@@ -57,91 +53,66 @@ Mesh nonPlanarHex(int n) {
 
 std::vector<HardScene> hardScenes(int size) {
   const int n = 8;
-  std::vector<HardScene> out;
-  auto unit = [&](const std::string& shape, GridSplit split) {
-    Mesh m = makeShape(shape, n, split);
-    transformMesh(m, double(n), {0, 0, 0});  // unit cells
-    return m;
-  };
   const Vec3 axis{0, 0, -1}, yUp{0, 1, 0};
   const Vec3 oblique{-0.31, -0.47, -0.83};
-
-  {
-    Mesh m = unit("cube", GridSplit::Tet5);
-    View v = latticeView(m, axis, yUp, size);
-    out.push_back(scene("tet5-axis", "5-tet grid along an axis: rays along edges, through vertices, in face planes", std::move(m), v, true));
-  }
-  {
-    Mesh m = unit("cube", GridSplit::Tet6);
-    View v = latticeView(m, axis, yUp, size);
-    out.push_back(scene("tet6-axis", "6-tet grid along an axis: rays along edges and through vertices", std::move(m), v, true));
-  }
-  {
-    Mesh m = unit("cube", GridSplit::Tet6);
-    View v = latticeView(m, {-1, -1, -1}, yUp, size);
-    out.push_back(scene("tet6-diagonal", "view along the cells' main diagonal: rays through chains of vertices", std::move(m), v, true));
-  }
-  {
-    Mesh m = unit("cube", GridSplit::Tet6);
-    View v = latticeView(m, {1, 1, 0}, {0, 0, 1}, size);
-    out.push_back(scene("tet6-face-plane", "view lying in the x=y face planes of the 6-tet split", std::move(m), v, true));
-  }
-  {
-    Mesh m = unit("cube", GridSplit::Tet5);
-    View v = latticeView(m, {0, -1, -1}, {0, 1, 0}, size);
-    out.push_back(scene("tet5-face-diagonal", "view along face diagonals of a 5-tet grid: rays in face planes", std::move(m), v, true));
-  }
-  {
-    Mesh m = unit("tunnel", GridSplit::Tet5);
-    View v = latticeView(m, axis, yUp, size);
-    out.push_back(scene("tunnel-end-on", "tunnel seen end-on: rays along the tunnel's boundary faces", std::move(m), v, true));
-  }
-  {
-    Mesh m = unit("tunnel", GridSplit::Tet5);
-    View v = fitView(m, oblique, yUp, size, size);
-    out.push_back(scene("tunnel-oblique", "non-convex: rays leave and re-enter the mesh", std::move(m), v, false));
-  }
-  {
-    Mesh m = unit("cavity", GridSplit::Tet5);
-    View v = fitView(m, oblique, yUp, size, size);
-    out.push_back(scene("cavity", "closed cavity: inner boundary faces are never visible from outside", std::move(m), v, false));
-  }
-  {
-    Mesh m = unit("components", GridSplit::Tet6);
-    View v = fitView(m, {-0.9, -0.1, -0.4}, yUp, size, size);
-    out.push_back(scene("components", "two disjoint components overlapping in the image", std::move(m), v, false));
-  }
-  {
-    Mesh m = unit("ushape", GridSplit::Tet5);
-    View v = fitView(m, {0.05, -0.07, -1}, yUp, size, size);
-    out.push_back(scene("ushape", "concave along the view: each ray crosses the mesh twice", std::move(m), v, false));
-  }
-  {
-    Mesh m = unit("cube", GridSplit::Tet5);
-    transformMesh(m, 1.0, {1e6, 1e6, 1e6});
-    View v = fitView(m, oblique, yUp, size, size);
-    out.push_back(scene("translated-1e6", "coordinates near 1e6: cancellation in view transform and planes", std::move(m), v, false));
-  }
-  {
-    Mesh m = unit("cavity", GridSplit::Tet5);
-    transformMesh(m, 1e-6, {0, 0, 0});
-    View v = fitView(m, oblique, yUp, size, size);
-    out.push_back(scene("scaled-1e-6", "cells of size 1e-6 with tau scaled to match", std::move(m), v, false));
-  }
-  {
-    Mesh m = unit("tunnel", GridSplit::Hex);
-    View v = latticeView(m, axis, yUp, size);
-    out.push_back(scene("hex-axis", "hex grid along an axis: rays along edges and quad diagonals", std::move(m), v, true));
-  }
-  {
-    Mesh m = unit("cavity", GridSplit::Hex);
-    View v = fitView(m, oblique, yUp, size, size);
-    out.push_back(scene("hex-oblique", "hex grid with a cavity, oblique view", std::move(m), v, false));
-  }
-  {
-    Mesh m = nonPlanarHex(6);
-    View v = fitView(m, oblique, yUp, size, size);
-    out.push_back(scene("hex-nonplanar", "hexes with non-planar faces (split into two triangles per quad)", std::move(m), v, false));
+  // Each scene is an n³ grid of unit cells (or the non-planar hex grid), a view, and an
+  // optional scale and offset applied to the unit grid. The lattice-aligned views are the
+  // degenerate ones: there rays pass exactly through vertices, along edges and in face planes.
+  struct Recipe {
+    const char* name;
+    const char* tests;
+    const char* shape;  // makeShape name, or "nonplanar-hex"
+    GridSplit split;
+    Vec3 dir, up;
+    bool lattice;
+    double scale = 1.0;
+    Vec3 offset{0, 0, 0};
+  };
+  const Recipe recipes[] = {
+      {"tet5-axis", "5-tet grid along an axis: rays along edges, through vertices, in face planes", "cube",
+       GridSplit::Tet5, axis, yUp, true},
+      {"tet6-axis", "6-tet grid along an axis: rays along edges and through vertices", "cube", GridSplit::Tet6, axis,
+       yUp, true},
+      {"tet6-diagonal", "view along the cells' main diagonal: rays through chains of vertices", "cube",
+       GridSplit::Tet6, {-1, -1, -1}, yUp, true},
+      {"tet6-face-plane", "view lying in the x=y face planes of the 6-tet split", "cube", GridSplit::Tet6, {1, 1, 0},
+       {0, 0, 1}, true},
+      {"tet5-face-diagonal", "view along face diagonals of a 5-tet grid: rays in face planes", "cube",
+       GridSplit::Tet5, {0, -1, -1}, yUp, true},
+      {"tunnel-end-on", "tunnel seen end-on: rays along the tunnel's boundary faces", "tunnel", GridSplit::Tet5, axis,
+       yUp, true},
+      {"tunnel-oblique", "non-convex: rays leave and re-enter the mesh", "tunnel", GridSplit::Tet5, oblique, yUp,
+       false},
+      {"cavity", "closed cavity: inner boundary faces are never visible from outside", "cavity", GridSplit::Tet5,
+       oblique, yUp, false},
+      {"components", "two disjoint components overlapping in the image", "components", GridSplit::Tet6,
+       {-0.9, -0.1, -0.4}, yUp, false},
+      {"ushape", "concave along the view: each ray crosses the mesh twice", "ushape", GridSplit::Tet5,
+       {0.05, -0.07, -1}, yUp, false},
+      {"translated-1e6", "coordinates near 1e6: cancellation in view transform and planes", "cube", GridSplit::Tet5,
+       oblique, yUp, false, 1.0, {1e6, 1e6, 1e6}},
+      {"scaled-1e-6", "cells of size 1e-6 with tau scaled to match", "cavity", GridSplit::Tet5, oblique, yUp, false,
+       1e-6},
+      {"hex-axis", "hex grid along an axis: rays along edges and quad diagonals", "tunnel", GridSplit::Hex, axis, yUp,
+       true},
+      {"hex-oblique", "hex grid with a cavity, oblique view", "cavity", GridSplit::Hex, oblique, yUp, false},
+      {"hex-nonplanar", "hexes with non-planar faces (split into two triangles per quad)", "nonplanar-hex",
+       GridSplit::Hex, oblique, yUp, false},
+  };
+  std::vector<HardScene> out;
+  for (const Recipe& r : recipes) {
+    Mesh m;
+    if (std::string(r.shape) == "nonplanar-hex") {
+      m = nonPlanarHex(6);
+    } else {
+      m = makeShape(r.shape, n, r.split);
+      transformMesh(m, double(n), {0, 0, 0});  // unit cells
+      if (r.scale != 1.0 || r.offset != Vec3{0, 0, 0}) transformMesh(m, r.scale, r.offset);
+    }
+    const View v = r.lattice ? latticeView(m, r.dir, r.up, size) : fitView(m, r.dir, r.up, size, size);
+    // The TF's length scale follows the mesh, so scaled scenes keep the same optical depths.
+    TransferFunction tf = tfFor(m, m.bounds().diagonal());
+    out.push_back({r.name, r.tests, std::move(m), v, std::move(tf), r.lattice});
   }
   return out;
 }

@@ -20,7 +20,21 @@ Options Options::parse(const std::vector<std::string>& kvs) {
   return o;
 }
 
+void Options::declare(const std::string& key, const std::string& fallback, const std::string& accepted) {
+  for (const Declared& d : declared_)
+    if (d.key == key) return;
+  declared_.push_back({key, fallback, accepted});
+}
+
 std::string Options::take(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed) {
+  std::string accepted;
+  for (const auto& a : allowed) accepted += (accepted.empty() ? "" : "|") + a;
+  return takeDeclared(key, fallback, allowed, accepted);
+}
+
+std::string Options::takeDeclared(const std::string& key, const std::string& fallback,
+                                  const std::vector<std::string>& allowed, const std::string& accepted) {
+  declare(key, fallback, accepted);
   auto it = values_.find(key);
   if (it == values_.end()) return fallback;
   used_.insert(key);
@@ -37,12 +51,14 @@ std::string Options::take(const std::string& key, const std::string& fallback, c
 }
 
 bool Options::takeBool(const std::string& key, bool fallback) {
-  const std::string v = take(key, fallback ? "1" : "0", {"0", "1", "true", "false", "on", "off"});
+  // The synonyms are accepted but need not crowd the help.
+  const std::string v = takeDeclared(key, fallback ? "1" : "0", {"0", "1", "true", "false", "on", "off"}, "0|1");
   return v == "1" || v == "true" || v == "on";
 }
 
 long Options::takeInt(const std::string& key, long fallback, long lo, long hi) {
-  const std::string v = take(key, std::to_string(fallback));
+  const std::string v =
+      takeDeclared(key, std::to_string(fallback), {}, std::to_string(lo) + ".." + std::to_string(hi));
   char* end = nullptr;
   errno = 0;
   const long x = std::strtol(v.c_str(), &end, 10);

@@ -25,5 +25,8 @@ const AlgorithmEntry* findAlgorithm(std::string_view key);
 // Throws InputError for an unknown algorithm or an option it does not take.
 std::unique_ptr<Renderer> createRenderer(std::string_view key, Options options);
 std::string algorithmList();  // "reference, vfray, ..." for messages
+// "precision=double|float (default double), neighbours=0|1 (default 0)", or "none": asked of
+// the algorithm itself (its factory run on empty options), so the help cannot drift.
+std::string optionSummary(const AlgorithmEntry& entry);
 
 }  // namespace umvr

@@ -207,5 +207,21 @@ TEST(Options, UnknownAndUnusedOptionsAreErrors) {
   EXPECT_THROW(p.take("precision", "double", {"float", "double"}), InputError);
 }
 
+TEST(Options, EveryTakeIsDeclaredOnceWithItsDefault) {
+  Options o;
+  o.take("precision", "double", {"double", "float"});
+  o.takeBool("neighbours", false);
+  o.takeInt("block", 4096, 1, 65536);
+  o.take("precision", "double", {"double", "float"});
+  ASSERT_EQ(o.declared().size(), 3u);
+  EXPECT_EQ(o.declared()[0].key, "precision");
+  EXPECT_EQ(o.declared()[0].fallback, "double");
+  EXPECT_EQ(o.declared()[0].accepted, "double|float");
+  EXPECT_EQ(o.declared()[1].accepted, "0|1");
+  EXPECT_EQ(o.declared()[1].fallback, "0");
+  EXPECT_EQ(o.declared()[2].accepted, "1..65536");
+  EXPECT_EQ(o.declared()[2].fallback, "4096");
+}
+
 }  // namespace
 }  // namespace umvr

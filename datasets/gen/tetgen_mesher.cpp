@@ -9,18 +9,27 @@
 #include "../../algorithms/common/error.h"
 
 namespace umvr {
+namespace {
+
+// An xyz array for a tetgenio list: tetgenio frees its arrays with delete[].
+REAL* newPointList(const std::vector<Vec3>& points) {
+  REAL* list = new REAL[points.size() * 3];
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    list[3 * i] = points[i].x;
+    list[3 * i + 1] = points[i].y;
+    list[3 * i + 2] = points[i].z;
+  }
+  return list;
+}
+
+}  // namespace
 
 Mesh tetrahedralize(const Plc& plc, const TetgenOptions& options) {
   // tetgenio frees its arrays with delete[], so every array is allocated with new[].
   tetgenio in, out;
   in.firstnumber = 0;
   in.numberofpoints = int(plc.points.size());
-  in.pointlist = new REAL[plc.points.size() * 3];
-  for (std::size_t i = 0; i < plc.points.size(); ++i) {
-    in.pointlist[3 * i] = plc.points[i].x;
-    in.pointlist[3 * i + 1] = plc.points[i].y;
-    in.pointlist[3 * i + 2] = plc.points[i].z;
-  }
+  in.pointlist = newPointList(plc.points);
   in.numberoffacets = int(plc.facets.size());
   in.facetlist = new tetgenio::facet[plc.facets.size()];
   for (std::size_t f = 0; f < plc.facets.size(); ++f) {
@@ -38,22 +47,12 @@ Mesh tetrahedralize(const Plc& plc, const TetgenOptions& options) {
     }
     if (!src.holes.empty()) {
       dst.numberofholes = int(src.holes.size());
-      dst.holelist = new REAL[src.holes.size() * 3];
-      for (std::size_t h = 0; h < src.holes.size(); ++h) {
-        dst.holelist[3 * h] = src.holes[h].x;
-        dst.holelist[3 * h + 1] = src.holes[h].y;
-        dst.holelist[3 * h + 2] = src.holes[h].z;
-      }
+      dst.holelist = newPointList(src.holes);
     }
   }
   if (!plc.holes.empty()) {
     in.numberofholes = int(plc.holes.size());
-    in.holelist = new REAL[plc.holes.size() * 3];
-    for (std::size_t h = 0; h < plc.holes.size(); ++h) {
-      in.holelist[3 * h] = plc.holes[h].x;
-      in.holelist[3 * h + 1] = plc.holes[h].y;
-      in.holelist[3 * h + 2] = plc.holes[h].z;
-    }
+    in.holelist = newPointList(plc.holes);
   }
   // p: PLC, z: zero-based, Q: quiet; q and a as asked.
   std::string switches = "pzQ";

@@ -6,11 +6,17 @@ absolute difference against the reference with `exact` at the same size; time = 
 render seconds of --repeat frames from the harness's `umvr run` (one process, prepare once),
 or, on a build without it, from `umvr render --stats` (one process per frame). Writes
 results/speed-vs-error.csv; plots/plot_speed_vs_error.py draws it.
+
+renderCpuSeconds (median process CPU time of the frames, `umvr run` only) is kept beside the
+wall clock because this machine is shared: the plot uses it when present. --reuse keeps every
+configuration whose image and `umvr run` result are already there from a run at the same
+size and repeat count (the reference image too), so an interrupted run resumes.
 """
 
 import argparse
 import csv
 import io
+import json
 import statistics
 import sys
 from pathlib import Path
@@ -22,7 +28,7 @@ from accuracy_common import (SOURCE_DIR, AccuracyError, Notes, context_line, dif
 
 INTEGRATORS = ["exact", "psi1024", "psi512", "average", "midpoint"]
 COLUMNS = ["dataset", "datasetNote", "size", "algorithm", "precision", "integrator", "renderSeconds",
-           "renderSecondsMin", "repeats", "timeSource", "rmsError", "maxError", "pixelsOver1e-3", "status"]
+           "renderSecondsMin", "renderCpuSeconds", "repeats", "timeSource", "rmsError", "maxError", "pixelsOver1e-3", "status"]
 
 
 def precisions(umvr, algo, notes):
@@ -35,6 +41,24 @@ def precisions(umvr, algo, notes):
         notes.add(f"{algo}: no precision option (rejected `--option precision=float`); measured at its default")
         return ["default"]
     return accepted
+
+
+def reusable(result, image, args, integrator, options):
+    """(median, min) wall and median CPU seconds of a finished `umvr run` of this configuration
+    at this size and repeat count, or None when it must be measured again."""
+    try:
+        j = json.loads(Path(result).read_text())
+        rs = j["renderSeconds"]
+        if not Path(image).is_file() or len(rs["all"]) != args.repeat or j["status"] != "ok":
+            return None
+        if (j["view"]["imageWidth"], j["view"]["imageHeight"]) != (args.size, args.size):
+            return None
+        p = j["parameters"]
+        if p["integrator"] != integrator or p["options"] != dict(o.split("=", 1) for o in options):
+            return None
+        return [float(rs["median"]), float(rs["min"])], j.get("renderCpuSeconds", {}).get("median")
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
 
 
 def pick_datasets(all_ds, wanted, notes):
@@ -63,6 +87,7 @@ def main():
     ap.add_argument("--integrators", nargs="*", default=INTEGRATORS)
     ap.add_argument("--reference-threads", type=int, default=2, help="threads for the reference (image only)")
     ap.add_argument("--timeout", type=float, default=900)
+    ap.add_argument("--reuse", action="store_true", help="keep configurations already measured (same size, repeats)")
     ap.add_argument("--results", default=str(SOURCE_DIR / "results"))
     ap.add_argument("--csv", help="output CSV (default: RESULTS/speed-vs-error.csv)")
     args = ap.parse_args()
@@ -86,13 +111,18 @@ def main():
         for ds in datasets:
             dsdir = work / f"{ds.name}-{args.size}"
             truth = dsdir / "reference-exact.exr"
-            print(f"speed-vs-error: {ds.name}: reference at {args.size}^2", file=sys.stderr)
-            ref = render(umvr, "reference", ds.args, args.size, truth, threads=args.reference_threads,
-                         timeout=args.timeout * 4)
-            if not ref.ok:
-                notes.add(f"{ds.name}: reference failed ({ref.status}); dataset skipped")
-                continue
-            notes.add(f"{ds.name}: reference (exact) at {args.size}^2 took {ref.seconds:.1f} s wall with "
+            truth_stats = dsdir / "reference-exact.json"
+            if args.reuse and truth.is_file() and truth_stats.is_file():
+                print(f"speed-vs-error: {ds.name}: reference at {args.size}^2 reused", file=sys.stderr)
+            else:
+                print(f"speed-vs-error: {ds.name}: reference at {args.size}^2", file=sys.stderr)
+                ref = render(umvr, "reference", ds.args, args.size, truth, truth_stats,
+                             threads=args.reference_threads, timeout=args.timeout * 4)
+                if not ref.ok:
+                    notes.add(f"{ds.name}: reference failed ({ref.status}); dataset skipped")
+                    continue
+            ref_seconds = json.loads(truth_stats.read_text())["renderSeconds"]
+            notes.add(f"{ds.name}: reference (exact) at {args.size}^2 rendered in {ref_seconds:.1f} s wall with "
                       f"{args.reference_threads} threads")
             for algo in algos:
                 for prec in precisions(umvr, algo, notes):
@@ -100,13 +130,18 @@ def main():
                     for integ in args.integrators:
                         tag = f"{algo}-{prec}-{integ}"
                         out = dsdir / f"{tag}.exr"
-                        times, status = [], "ok"
-                        if use_run:
+                        times, cpu, status = [], None, "ok"
+                        done = reusable(dsdir / f"{tag}.json", out, args, integ, options) if args.reuse and use_run else None
+                        if done:
+                            times, cpu = done
+                            source = f"umvr run renderSeconds (median of {args.repeat} frames)"
+                        elif use_run:
                             r, median, fastest = measure(umvr, algo, ds.name, ds.args, args.size, out,
                                                          dsdir / f"{tag}.json", integ, options, args.repeat,
                                                          args.timeout)
                             status = r.status
                             times = [median, fastest] if r.ok else []
+                            cpu = r.stats.get("renderCpuSeconds", {}).get("median") if r.ok else None
                             source = f"umvr run renderSeconds (median of {args.repeat} frames)"
                         else:
                             for rep in range(args.repeat):
@@ -119,13 +154,14 @@ def main():
                             source = f"umvr render --stats renderSeconds (median of {args.repeat} processes)"
                         row = {"dataset": ds.name, "datasetNote": ds.note, "size": args.size, "algorithm": algo,
                                "precision": prec, "integrator": integ, "repeats": args.repeat,
+                               "renderCpuSeconds": "" if cpu is None else cpu,
                                "timeSource": source, "status": status}
                         if status == "ok":
                             d = diff(umvr, out, truth, thresholds=(1e-3,))
-                            row.update(renderSeconds=times[0] if use_run else statistics.median(times),
+                            row.update(renderSeconds=times[0] if use_run or done else statistics.median(times),
                                        renderSecondsMin=min(times),
                                        rmsError=d["rms"], maxError=d["maxAbs"], **{"pixelsOver1e-3": d["overBy"][1e-3]})
-                            print(f"  {tag}: {row['renderSeconds']:.3f} s, rms {d['rms']:.3g}, max {d['maxAbs']:.3g}",
+                            print(f"  {tag}{' (reused)' if done else ''}: {row['renderSeconds']:.3f} s, rms {d['rms']:.3g}, max {d['maxAbs']:.3g}",
                                   file=sys.stderr)
                         else:
                             notes.add(f"{tag} on {ds.name}: {status}")
