@@ -108,10 +108,14 @@ ValidationReport validateMesh(const Mesh& mesh) {
       if (s0 != CGAL::ZERO && s0 == s1) {
         if (r.firstFoldedFaceCell < 0) r.firstFoldedFaceCell = uses[i].cell;
         ++r.foldedFaces;
+        r.foldedFaceCells.push_back(uses[i].cell);
+        r.foldedFaceCells.push_back(uses[i + 1].cell);
       }
     }
     i = j;
   }
+  std::sort(r.foldedFaceCells.begin(), r.foldedFaceCells.end());
+  r.foldedFaceCells.erase(std::unique(r.foldedFaceCells.begin(), r.foldedFaceCells.end()), r.foldedFaceCells.end());
   std::sort(boundaryEdges.begin(), boundaryEdges.end());
   for (std::size_t i = 0; i < boundaryEdges.size();) {
     std::size_t j = i + 1;

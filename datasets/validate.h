@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "../algorithms/common/mesh.h"
 
@@ -32,6 +33,7 @@ struct ValidationReport {
   std::uint64_t duplicatePositions = 0;  // vertices at the position of an earlier one
   std::uint64_t reorientedByLoader = 0;  // cells the loader flipped (mesh.reorientedCells)
   long long firstInvertedCell = -1, firstFoldedFaceCell = -1, firstNonManifoldFaceCell = -1;
+  std::vector<std::uint64_t> foldedFaceCells;  // the cells on either side of a folded face, sorted
 
   bool valid() const {
     return invertedCells == 0 && repeatedVertexCells == 0 && foldedFaces == 0 && nonManifoldFaces == 0 &&

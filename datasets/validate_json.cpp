@@ -10,6 +10,7 @@ nlohmann::json toJson(const ValidationReport& r) {
           {"zeroVolumeCells", r.zeroVolumeCells},
           {"repeatedVertexCells", r.repeatedVertexCells},
           {"foldedFaces", r.foldedFaces},
+          {"foldedFaceCells", r.foldedFaceCells},
           {"nonManifoldFaces", r.nonManifoldFaces},
           {"boundaryFaces", r.boundaryFaces},
           {"openBoundaryEdges", r.openBoundaryEdges},

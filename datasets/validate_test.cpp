@@ -44,6 +44,7 @@ TEST(Validate, CatchesAFoldedFace) {
   const ValidationReport r = validateMesh(m);
   EXPECT_EQ(r.invertedCells, 0u) << r.text();
   EXPECT_EQ(r.foldedFaces, 1u);
+  EXPECT_EQ(r.foldedFaceCells, (std::vector<std::uint64_t>{0, 1}));
   EXPECT_FALSE(r.valid());
 }
 

@@ -1,5 +1,5 @@
 # umvr_harness: scene building and result writing shared by umvr and umvr-bench.
-add_library(umvr_harness STATIC scene.cpp timed_frame.cpp json_report.cpp commands.cpp run_args.cpp perf_counters.cpp
+add_library(umvr_harness STATIC scene.cpp timed_frame.cpp footprint.cpp json_report.cpp commands.cpp run_args.cpp perf_counters.cpp
   child_process.cpp cachegrind.cpp matrix_config.cpp)
 add_dependencies(umvr_harness umvr_version)
 target_include_directories(umvr_harness PUBLIC ${PROJECT_BINARY_DIR}/generated)

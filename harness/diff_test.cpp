@@ -12,7 +12,10 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "image_diff.h"
+#include "scene.h"
 
 namespace umvr {
 namespace {
@@ -143,6 +146,42 @@ TEST_F(DiffCommand, ReportsTheDifferenceOfTwoImagesAndWritesAHeatmap) {
   EXPECT_EQ(h.width(), 16);
   EXPECT_GT(h.pixel(5, 3)[0], 0.0f);
   EXPECT_EQ(h.pixel(0, 0)[0], 0.0f);
+}
+
+// umvr folds on a mesh with one folded face (tets 0 and 1 both above the face 0 1 2) and a
+// separate good tet: of two differing pixels, the one over the folded pair is counted there.
+TEST_F(DiffCommand, FoldsCountsTheDifferingPixelsOverFoldedCells) {
+  {
+    std::ofstream off(path("folded.off"));
+    off << "9 3\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0.2 0.2 0.5 0\n"
+           "3 0 0 0\n4 0 0 0\n3 1 0 0\n3 0 1 0\n0 1 2 3\n0 1 2 4\n5 6 7 8\n";
+  }
+  SceneArgs scene;
+  scene.mesh = path("folded.off");
+  scene.size = "64x64";
+  scene.dir = "0,0,-1";
+  const Mesh mesh = loadSceneMesh(scene);
+  const Camera camera(buildView(scene, mesh));
+  const Vec3 over = camera.project({0.2, 0.2, 0}), beside = camera.project({3.2, 0.2, 0});
+  Image a = filled(64, 64, 0.25f), b = filled(64, 64, 0.25f);
+  b.pixel(int(over.x), int(over.y))[0] += 0.5f;
+  b.pixel(int(beside.x), int(beside.y))[0] += 0.5f;
+  a.write(path("a.exr"));
+  b.write(path("b.exr"));
+  const std::string folds = umvrBinary().string() + " folds --mesh " + path("folded.off") + " --size 64x64 --dir 0,0,-1";
+  const Result r = runShell(folds + " --diff " + path("a.exr") + " " + path("b.exr") + " --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["foldedFaces"], 1);
+  EXPECT_EQ(j["foldedFaceCells"], 2);
+  EXPECT_GT(j["footprintPixels"].get<int>(), 0);
+  EXPECT_EQ(j["diff"]["over"][0]["pixels"], 2);
+  EXPECT_EQ(j["diff"]["over"][0]["underFolds"], 1);
+  // Images of another size than the view are an error naming --diff.
+  filled(32, 32, 0).write(path("small.exr"));
+  const Result bad = runShell(folds + " --diff " + path("small.exr") + " " + path("small.exr"));
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--diff"), std::string::npos) << bad.output;
 }
 
 TEST_F(DiffCommand, MissingFileExitsTwoNamingIt) {

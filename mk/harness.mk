@@ -1,10 +1,11 @@
 # Measurements (issue 6, DESIGN.md §5): the paper's Tables 2 and 3, cache misses, claims.
 #   make reproduce-tables          the full paper matrix (harness/paper.json): hours
 #   make reproduce-tables QUICK=1  512^2 and 1024^2 on Blunt and SPX (harness/quick.json)
+#   make reproduce-tables MEDIUM=1 512^2 to 2048^2 on Blunt and SPX (harness/medium.json): ~1 h
 #   make bench                     umvr-bench (Google Benchmark) on datasets/data or built-in meshes
 # A rerun skips the cells already in results/raw/<config>/ (FORCE=1 reruns them).
-MATRIX_CONFIG = $(if $(QUICK),harness/quick.json,harness/paper.json)
-MATRIX_NAME   = $(if $(QUICK),quick,paper)
+MATRIX_NAME   = $(if $(QUICK),quick,$(if $(MEDIUM),medium,paper))
+MATRIX_CONFIG = harness/$(MATRIX_NAME).json
 MATRIX_FLAGS  = $(if $(FORCE),--force,)
 
 .PHONY: reproduce-tables bench

@@ -287,6 +287,20 @@ def has_run_command(umvr):
     return p.returncode == 0 and "--repeat" in p.stdout and "--image" in p.stdout
 
 
+def folds(umvr, scene_args, size, a, b, threshold=1e-6):
+    """`umvr folds`: the mesh's folded faces, the pixels of this view over their cells, and how
+    many pixels where images a and b differ by more than threshold lie there."""
+    cmd = [umvr, "folds", *scene_args, "--size", f"{size}x{size}", "--diff", str(a), str(b),
+           "--threshold", repr(threshold), "--json"]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+    if p.returncode != 0:
+        raise AccuracyError(f"umvr folds on {a} {b}: {p.stderr.strip()}")
+    j = json.loads(p.stdout)
+    over = j["diff"]["over"][0]
+    return {"foldedFaces": j["foldedFaces"], "foldedFaceCells": j["foldedFaceCells"],
+            "footprintPixels": j["footprintPixels"], "pixels": over["pixels"], "underFolds": over["underFolds"]}
+
+
 def measure(umvr, algorithm, dataset, scene_args, size, image, result, integrator, options, repeat, timeout):
     """One measured configuration through `umvr run` (one process: prepare once, render
     `repeat` frames, median and min kept); returns (RenderResult, median, min)."""

@@ -6,6 +6,12 @@ reference (exact integrator), compare, and write results/image-diffs.md (+ .json
 The VF-Ray paper says VF-Ray, ME-Ray and EME-Ray give identical images and Bunyk does not;
 the verdict lines of the report are computed here from the measured differences.
 
+Where a dataset's mesh folds (interior faces with both cells on one side, as `umvr info
+--validate` reports), overlapping cells have no single line integral and each traversal may
+legitimately differ: `umvr folds` counts, for every algorithm that differs from the reference
+by more than 1e-6, how many of those pixels lie over the folded cells, and the report checks
+the identical-image claim with and without them.
+
 The reference is brute force: its time at the requested size is estimated from a 128^2
 render first, and a dataset whose estimate exceeds --reference-budget seconds is compared at
 the largest smaller size that fits (labelled in the report).
@@ -18,8 +24,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from accuracy_common import (SOURCE_DIR, AccuracyError, Notes, RenderResult, context_line, diff,  # noqa: E402
-                             discover_datasets, fail, fmt, registered_algorithms, render, to_png, umvr_binary,
-                             write_atomic)
+                             discover_datasets, fail, fmt, folds, registered_algorithms, render, to_png,
+                             umvr_binary, write_atomic)
 
 DISPLAY = {"reference": "Reference", "vfray": "VF-Ray", "bunyk": "Bunyk", "meray": "ME-Ray", "emeray": "EME-Ray",
            "zsweep": "ZSweep"}
@@ -118,6 +124,9 @@ def main():
                 entry["vsReference"][a] = pick(diff(umvr, work / f"{a}.exr", work / "reference.exr",
                                                     heatmap=work / f"{a}-vs-reference.png"))
                 done.append(a)
+                if entry["vsReference"][a]["over1e-6"] > 0:
+                    entry.setdefault("folds", {})[a] = folds(umvr, ds.args, size, work / f"{a}.exr",
+                                                             work / "reference.exr", IDENTICAL_TOL)
             for i, a in enumerate(done):
                 for b in done[i + 1:]:
                     d = pick(diff(umvr, work / f"{a}.exr", work / f"{b}.exr"))
@@ -199,6 +208,19 @@ def verdicts(datasets):
         out.append(f"Check (the same against the reference, DESIGN.md §4): "
                    f"{'HOLDS' if worst[2]['maxAbs'] <= IDENTICAL_TOL else 'DOES NOT HOLD'} — largest max abs difference "
                    f"{fmt(worst[2]['maxAbs'])} ({worst[1]} on {worst[0]}), tolerance {IDENTICAL_TOL:g}.")
+        by_name = {e["name"]: e for e in datasets}
+        off = [(n, a, d["over1e-6"], by_name[n].get("folds", {}).get(a)) for n, a, d in refs if d["over1e-6"] > 0]
+        if off:
+            # Pixels over folded cells excluded: what remains is the renderers' own disagreement.
+            left = [(n, a, px - (f["underFolds"] if f else 0), px) for n, a, px, f in off]
+            bad = [x for x in left if x[2] > 0]
+            folded = sorted({n for n, a, px, f in off if f and f["foldedFaces"] > 0})
+            out.append(f"Check without the pixels over folded cells (`umvr folds`; folded meshes: "
+                       f"{', '.join(folded) or 'none'}): {'HOLDS' if not bad else 'DOES NOT HOLD'} — "
+                       + ("; ".join(f"{a} on {n}: {px - rest} of {px} pixels > {IDENTICAL_TOL:g} lie over folded cells"
+                                    for n, a, rest, px in left) if not bad else
+                          "; ".join(f"{a} on {n}: {rest} of {px} pixels > {IDENTICAL_TOL:g} are not over folded cells"
+                                    for n, a, rest, px in bad)) + ".")
     bunyk = [(e["name"], b, pair(e, "bunyk", b)) for e in datasets for b in present if pair(e, "bunyk", b)]
     if not bunyk:
         out.append("Verdict (Bunyk differs from them): NOT CHECKED — Bunyk or the ray casters it is compared with "
@@ -247,6 +269,13 @@ def markdown(report, algos):
                          f"{fmt(r['renderSeconds'])} | {r['status']} |")
             else:
                 L.append(f"| {DISPLAY.get(a, a)} | – | – | – | – | – | – | – | {r['status']} |")
+        f = e.get("folds", {})
+        if f:
+            any_f = next(iter(f.values()))
+            L += ["", f"`umvr folds`: the mesh has {any_f['foldedFaces']} folded faces ({any_f['foldedFaceCells']} "
+                  f"cells on them), over which {any_f['footprintPixels']} pixels of this view lie. Pixels > 1e-6 "
+                  "against the reference that lie over them: " +
+                  ", ".join(f"{DISPLAY.get(a, a)} {v['underFolds']} of {v['pixels']}" for a, v in f.items()) + "."]
         names = ["reference"] + [a for a in algos if a in e["vsReference"]]
         if len(names) > 2:
             L += ["", "Pairwise max abs difference (upper) and pixels > 1e-6 (lower):", "",
