@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -269,6 +270,43 @@ TEST(ScriptsOnMalformedInput, SpeedVsErrorPlotRejectsABadCsv) {
   fs::remove_all(dir, ec);
   EXPECT_NE(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("malformed"), std::string::npos) << r.output;
+}
+
+// readme_tables.py rewrites the measured section of an algorithm README from a matrix's raw
+// results (here a one-cell matrix run for the test) and leaves the rest of the README alone;
+// without results it fails and writes nothing.
+TEST(ScriptsOnResults, ReadmeTablesRewriteOnlyTheMeasuredSection) {
+  if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  if (!fs::exists(umvrBinary())) GTEST_SKIP() << "umvr not built at " << umvrBinary();
+  const fs::path dir = fs::temp_directory_path() / ("umvr-readme-tables-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "algos" / "vfray");
+  std::ofstream(dir / "smoke.json") << R"({"name": "smoke", "algorithms": ["vfray"], "datasets": [{"name": "cube",
+      "mesh": "builtin:cube-4-tet5"}], "sizes": [16], "repeat": 1, "timeLimitSeconds": 120})";
+  const std::string prose = "# vfray\n\nProse that must stay.\n\n";
+  std::ofstream(dir / "algos" / "vfray" / "README.md") << prose << "## Measured in the matrix\n\nold numbers\n";
+  const std::string tables = "/usr/bin/python3 " + (sourceDir() / "harness/tables/readme_tables.py").string() +
+                             " --algorithms-dir " + (dir / "algos").string() + " --raw ";
+  const Result none = runShell(tables + (dir / "raw" / "smoke").string());
+  EXPECT_NE(none.status, 0) << none.output;
+  const Result m = runShell(umvrBinary().string() + " matrix " + (dir / "smoke.json").string() + " --raw-dir " +
+                            (dir / "raw").string() + " --manifest " + (dir / "none.json").string());
+  ASSERT_EQ(m.status, 0) << m.output;
+  const Result r = runShell(tables + (dir / "raw" / "smoke").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream cellFile(dir / "raw" / "smoke" / "vfray" / "cube" / "16.json");
+  const nlohmann::json cell = nlohmann::json::parse(cellFile);
+  char heap[32];
+  std::snprintf(heap, sizeof heap, "| %.1f |", cell["heap"]["peakBytes"].get<double>() / 1e6);
+  std::ifstream f(dir / "algos" / "vfray" / "README.md");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string readme = ss.str();
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  EXPECT_EQ(readme.rfind(prose, 0), 0u) << readme;
+  EXPECT_EQ(readme.find("old numbers"), std::string::npos) << readme;
+  EXPECT_NE(readme.find("| cube | 16² |"), std::string::npos) << readme;
+  EXPECT_NE(readme.find(heap), std::string::npos) << heap << "\n" << readme;
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ reproduce-tables: $(BUILD)/CMakeCache.txt
 	@test -f datasets/data/index.json || echo "reproduce-tables: datasets/data is empty; run 'make datasets' first (cells without data are recorded as skipped)"
 	$(UMVR) matrix $(MATRIX_CONFIG) $(MATRIX_FLAGS)
 	$(PY) harness/tables/make_tables.py --raw results/raw/$(MATRIX_NAME) --out results
+	$(PY) harness/tables/readme_tables.py --raw results/raw/$(MATRIX_NAME)
 
 bench: $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS) --target umvr-bench | grep -v -e '^\[' -e '^gmake' || true

@@ -60,6 +60,7 @@ def main():
     args = parse_args(__doc__)
     rows, clock = read_rows(Path(args.results) / "speed-vs-error.csv")
     plt = pyplot()
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
     datasets = sorted({r["dataset"] for r in rows})
     fig, axes = plt.subplots(2, len(datasets), figsize=(5.5 * len(datasets), 8), squeeze=False)
     for col, ds in enumerate(datasets):
@@ -79,6 +80,10 @@ def main():
                 ax.text(ax.get_xlim()[0], FLOOR, " error 0", va="bottom", fontsize=7, color="grey")
             ax.set_xscale("log")
             ax.set_yscale("log")
+            # The times span about one decade: label 1-2-5 steps, not just the powers of ten.
+            ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1, 2, 5)))
+            ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+            ax.xaxis.set_minor_formatter(NullFormatter())
             ax.set_xlabel(f"render {'CPU' if clock == 'cpu' else 'wall'} seconds (one thread, median)")
             ax.set_ylabel(f"{label} vs reference+exact")
             ax.set_title(f"{ds} at {rs[0]['size']}²: {label}")

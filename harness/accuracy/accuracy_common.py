@@ -61,6 +61,8 @@ class Notes:
     lines: list = field(default_factory=list)
 
     def add(self, text):
+        if text in self.lines:  # the same skip met again (another dataset) is said once
+            return
         print(f"note: {text}", file=sys.stderr)
         self.lines.append(text)
 

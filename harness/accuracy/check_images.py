@@ -272,10 +272,13 @@ def markdown(report, algos):
         f = e.get("folds", {})
         if f:
             any_f = next(iter(f.values()))
-            L += ["", f"`umvr folds`: the mesh has {any_f['foldedFaces']} folded faces ({any_f['foldedFaceCells']} "
-                  f"cells on them), over which {any_f['footprintPixels']} pixels of this view lie. Pixels > 1e-6 "
-                  "against the reference that lie over them: " +
-                  ", ".join(f"{DISPLAY.get(a, a)} {v['underFolds']} of {v['pixels']}" for a, v in f.items()) + "."]
+            if any_f["foldedFaces"] == 0:
+                L += ["", "`umvr folds`: the mesh has no folded faces; the differences above are the algorithms' own."]
+            else:
+                L += ["", f"`umvr folds`: the mesh has {any_f['foldedFaces']} folded faces ({any_f['foldedFaceCells']} "
+                      f"cells on them), over which {any_f['footprintPixels']} pixels of this view lie. Pixels > 1e-6 "
+                      "against the reference that lie over them: " +
+                      ", ".join(f"{DISPLAY.get(a, a)} {v['underFolds']} of {v['pixels']}" for a, v in f.items()) + "."]
         names = ["reference"] + [a for a in algos if a in e["vsReference"]]
         if len(names) > 2:
             L += ["", "Pairwise max abs difference (upper) and pixels > 1e-6 (lower):", "",
