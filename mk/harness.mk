@@ -1,7 +1,7 @@
 # Measurements (issue 6, DESIGN.md §5): the paper's Tables 2 and 3, cache misses, claims.
 #   make reproduce-tables          the full paper matrix (harness/paper.json): hours
 #   make reproduce-tables QUICK=1  512^2 and 1024^2 on Blunt and SPX (harness/quick.json)
-#   make reproduce-tables MEDIUM=1 512^2 to 2048^2 on Blunt and SPX (harness/medium.json): ~1 h
+#   make reproduce-tables MEDIUM=1 512^2 to 2048^2 on Blunt, SPX and Post (harness/medium.json): ~30 min
 #   make bench                     umvr-bench (Google Benchmark) on datasets/data or built-in meshes
 # A rerun skips the cells already in results/raw/<config>/ (FORCE=1 reruns them).
 MATRIX_NAME   = $(if $(QUICK),quick,$(if $(MEDIUM),medium,paper))
