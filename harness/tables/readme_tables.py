@@ -10,7 +10,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from results_io import ALGORITHMS, datasets_of, fail, index, load, mb, sizes_of  # noqa: E402
+from results_io import ALGORITHMS, datasets_of, fail, git_shas, index, load, mb, sizes_of  # noqa: E402
 
 HEADING = "## Measured in the matrix"
 OLD_HEADINGS = ("## Measured in the quick matrix",)
@@ -34,9 +34,8 @@ def section(algo, runs, raw_dir, config_note):
                         f"{mb(j['heap']['peakBytes']):.1f} |")
     if not rows:
         return None
-    c = next(r for r in runs if r["status"] == "ok")["json"]["context"]
     return [HEADING, "",
-            f"Written by `harness/tables/readme_tables.py` from `{raw_dir}` (git {c.get('gitSha')}, "
+            f"Written by `harness/tables/readme_tables.py` from `{raw_dir}` (git {', '.join(git_shas(runs))}, "
             f"{config_note}); see `results/table2.md` / `results/table3.md` for the comparison with the other "
             "algorithms. Where this README quotes other timings above, these supersede them.", "",
             f"| dataset | image | render wall s | render CPU s | ns per {unit} (CPU) | peak heap MB |",

@@ -94,11 +94,21 @@ def mb(nbytes):
     return nbytes / 1e6
 
 
+def git_shas(runs):
+    """The builds the successful runs came from, in first-seen order (a matrix resumed after a
+    commit has more than one)."""
+    shas = []
+    for r in runs:
+        if r["status"] == "ok" and r["json"]["context"].get("gitSha") not in shas:
+            shas.append(r["json"]["context"].get("gitSha"))
+    return shas
+
+
 def context_line(runs):
     for r in runs:
         if r["status"] == "ok":
             c = r["json"]["context"]
-            return (f"git {c.get('gitSha')}, {c.get('compiler')}, flags `{c.get('flags')}`, "
+            return (f"git {', '.join(git_shas(runs))}, {c.get('compiler')}, flags `{c.get('flags')}`, "
                     f"CPU {c.get('cpu')} ({c.get('hardwareThreads')} hardware threads), host {c.get('host')}")
     return "no successful run"
 
