@@ -30,6 +30,22 @@ Image filled(int w, int h, float v) {
   return img;
 }
 
+TEST(ImageDiff, MaskCountsTheDifferingPixelsItCovers) {
+  Image a = filled(4, 2, 0.5f), b = filled(4, 2, 0.5f);
+  b.pixel(1, 0)[0] = 0.75f;
+  b.pixel(3, 1)[1] = std::numeric_limits<float>::quiet_NaN();  // a NaN pixel differs
+  std::vector<std::uint8_t> mask(8, 0);
+  mask[1] = 1;          // over pixel (1, 0)
+  mask[2] = 1;          // over an equal pixel
+  const ImageDiff d = compareImages(a, b, {1e-6}, "a", "b", &mask);
+  EXPECT_EQ(d.over[0].pixels, 2u);
+  EXPECT_EQ(d.over[0].pixelsInMask, 1u);
+  mask[7] = 1;          // and now over the NaN pixel (3, 1)
+  EXPECT_EQ(compareImages(a, b, {1e-6}, "a", "b", &mask).over[0].pixelsInMask, 2u);
+  const std::vector<std::uint8_t> small(4, 1);
+  EXPECT_THROW(compareImages(a, b, {1e-6}, "a", "b", &small), InputError);
+}
+
 TEST(ImageDiff, KnownErrorsGiveKnownStatistics) {
   Image a = filled(8, 4, 0.5f), b = filled(8, 4, 0.5f);
   // One pixel off by 0.25 in red only, one off by 1e-5 in all channels.

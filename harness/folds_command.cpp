@@ -36,6 +36,17 @@ void addFoldsCommand(CLI::App& root, CommandList& commands) {
     if (args->thresholds.empty()) args->thresholds = {1e-6};
     const Mesh mesh = loadSceneMesh(args->scene);
     const View view = buildView(args->scene, mesh);
+    // Read and check the images before the (slow, exact) validation of the mesh.
+    Image a, b;
+    if (!args->diff.empty()) {
+      a = Image::read(args->diff[0]);
+      b = Image::read(args->diff[1]);
+      requireSameSize(a, b, args->diff[0], args->diff[1]);
+      if (a.width() != view.imageWidth || a.height() != view.imageHeight)
+        throw InputError("--diff: the images are " + std::to_string(a.width()) + "x" + std::to_string(a.height()) +
+                         ", the view (--size) is " + std::to_string(view.imageWidth) + "x" +
+                         std::to_string(view.imageHeight));
+    }
     const ValidationReport report = validateMesh(mesh);
     const std::vector<std::uint8_t> mask = cellFootprint(mesh, view, report.foldedFaceCells);
     std::uint64_t footprintPixels = 0;
@@ -46,25 +57,10 @@ void addFoldsCommand(CLI::App& root, CommandList& commands) {
                         {"foldedFaceCells", report.foldedFaceCells.size()},
                         {"footprintPixels", footprintPixels}};
     if (!args->diff.empty()) {
-      const Image a = Image::read(args->diff[0]), b = Image::read(args->diff[1]);
-      requireSameSize(a, b, args->diff[0], args->diff[1]);
-      if (a.width() != view.imageWidth || a.height() != view.imageHeight)
-        throw InputError("--diff: the images are " + std::to_string(a.width()) + "x" + std::to_string(a.height()) +
-                         ", the view (--size) is " + std::to_string(view.imageWidth) + "x" +
-                         std::to_string(view.imageHeight));
+      const ImageDiff d = compareImages(a, b, args->thresholds, args->diff[0], args->diff[1], &mask);
       nlohmann::json over = nlohmann::json::array();
-      for (const double t : args->thresholds) {
-        std::uint64_t all = 0, underFolds = 0;
-        for (int y = 0; y < a.height(); ++y)
-          for (int x = 0; x < a.width(); ++x) {
-            const double e = pixelDifference(a, b, x, y);
-            if (!(e <= t)) {  // NaN counts as a difference
-              ++all;
-              underFolds += mask[std::size_t(y) * std::size_t(a.width()) + std::size_t(x)];
-            }
-          }
-        over.push_back({{"threshold", t}, {"pixels", all}, {"underFolds", underFolds}});
-      }
+      for (const ThresholdCount& o : d.over)
+        over.push_back({{"threshold", o.threshold}, {"pixels", o.pixels}, {"underFolds", o.pixelsInMask}});
       j["diff"] = {{"a", args->diff[0]}, {"b", args->diff[1]}, {"over", over}};
     }
     if (args->json) {

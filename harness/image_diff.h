@@ -24,6 +24,7 @@ namespace umvr {
 struct ThresholdCount {
   double threshold = 0;
   std::uint64_t pixels = 0;
+  std::uint64_t pixelsInMask = 0;  // of those, the pixels where the optional mask is set
 };
 
 struct ImageDiff {
@@ -56,9 +57,15 @@ inline void requireSameSize(const Image& a, const Image& b, const std::string& n
                      std::to_string(b.height()));
 }
 
+// `mask`, when given, is one byte per pixel (row-major, the images' size): the threshold
+// counts also say how many of their pixels lie where it is non-zero (`umvr folds`).
 inline ImageDiff compareImages(const Image& a, const Image& b, const std::vector<double>& thresholds,
-                               const std::string& nameA = "A", const std::string& nameB = "B") {
+                               const std::string& nameA = "A", const std::string& nameB = "B",
+                               const std::vector<std::uint8_t>* mask = nullptr) {
   requireSameSize(a, b, nameA, nameB);
+  if (mask && mask->size() != std::size_t(a.width()) * std::size_t(a.height()))
+    throw InputError("difference mask of " + std::to_string(mask->size()) + " pixels for " + nameA + " of " +
+                     std::to_string(a.width()) + "x" + std::to_string(a.height()));
   ImageDiff d;
   d.width = a.width();
   d.height = a.height();
@@ -85,7 +92,11 @@ inline ImageDiff compareImages(const Image& a, const Image& b, const std::vector
         m = std::numeric_limits<double>::infinity();
       }
       if (m > d.maxAbs) d.maxAbs = m, d.maxI = i, d.maxJ = j;
-      for (auto& o : d.over) o.pixels += m > o.threshold;
+      const bool masked = mask && (*mask)[std::size_t(j) * std::size_t(a.width()) + std::size_t(i)];
+      for (auto& o : d.over) {
+        o.pixels += m > o.threshold;
+        o.pixelsInMask += masked && m > o.threshold;
+      }
     }
   if (finiteChannels) {
     d.meanAbs = sumAbs / double(finiteChannels);

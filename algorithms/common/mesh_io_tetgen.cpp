@@ -9,6 +9,21 @@
 #include "text_reader.h"
 
 namespace umvr {
+namespace {
+
+// Record i's leading index: the first record sets the numbering base (0 or 1), the others
+// must run on from it. Returns the base.
+std::int64_t recordIndex(io::TextReader& r, const char* what, std::int64_t i, std::int64_t base,
+                         const std::string& noun, const std::string& hint) {
+  const io::What field{what, std::uint64_t(i)};
+  if (i == 0) return r.integer(field, 0, 1);
+  const std::int64_t index = r.integer(field, 0, INT64_MAX);
+  if (index != base + i)
+    r.fail(noun + " index " + std::to_string(index) + " where " + std::to_string(base + i) + " was expected" + hint);
+  return base;
+}
+
+}  // namespace
 
 Mesh parseTetgen(std::string_view node, const std::string& nodeSource, std::string_view ele,
                  const std::string& eleSource) {
@@ -31,15 +46,7 @@ Mesh parseTetgen(std::string_view node, const std::string& nodeSource, std::stri
     m.scalars.resize(std::size_t(n));
     for (std::int64_t i = 0; i < n; ++i) {
       r.nextRecord();
-      const io::What what{"index of point record", std::uint64_t(i)};
-      if (i == 0) {
-        base = r.integer(what, 0, 1);
-      } else {
-        const std::int64_t index = r.integer(what, 0, INT64_MAX);
-        if (index != base + i)
-          r.fail("point index " + std::to_string(index) + " where " + std::to_string(base + i) +
-                 " was expected (indices run on from the first)");
-      }
+      base = recordIndex(r, "index of point record", i, base, "point", " (indices run on from the first)");
       Vec3& p = m.points[std::size_t(i)];
       p.x = r.real({"x of point record", std::uint64_t(i)});
       p.y = r.real({"y of point record", std::uint64_t(i)});
@@ -68,14 +75,7 @@ Mesh parseTetgen(std::string_view node, const std::string& nodeSource, std::stri
     std::int64_t eleBase = 0;
     for (std::int64_t c = 0; c < n; ++c) {
       r.nextRecord();
-      const io::What what{"index of tetrahedron record", std::uint64_t(c)};
-      if (c == 0) {
-        eleBase = r.integer(what, 0, 1);
-      } else {
-        const std::int64_t index = r.integer(what, 0, INT64_MAX);
-        if (index != eleBase + c)
-          r.fail("tetrahedron index " + std::to_string(index) + " where " + std::to_string(eleBase + c) + " was expected");
-      }
+      eleBase = recordIndex(r, "index of tetrahedron record", c, eleBase, "tetrahedron", "");
       for (std::int64_t k = 0; k < corners; ++k) {
         const std::int64_t v = r.integer({"vertex of tetrahedron", std::uint64_t(eleBase + c)}, base, base + points - 1);
         if (k < 4) m.cells[std::size_t(c) * 4 + std::size_t(k)] = std::uint32_t(v - base);
