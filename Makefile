@@ -10,7 +10,8 @@ PY          = /usr/bin/python3
 DEB_PACKAGES = build-essential cmake git pkg-config clang libclang-rt-14-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libopenimageio-dev openimageio-tools \
   libtet1.5-dev libcgal-dev libgmp-dev libmpfr-dev nlohmann-json3-dev libcli11-dev libfmt-dev \
-  libtbb-dev valgrind python3 python3-matplotlib python3-numpy
+  libtbb-dev valgrind python3 python3-matplotlib python3-numpy \
+  libvtk9-dev xvfb xauth libgl1-mesa-dri
 
 .PHONY: all deps build build-asan test test-asan run clean help
 

@@ -8,6 +8,7 @@
 
 #include "../algorithms/common/error.h"
 #include "../algorithms/common/registry.h"
+#include "peer_dispatch.h"
 
 namespace umvr {
 namespace {
@@ -269,8 +270,9 @@ std::vector<MatrixCell> expandCells(const MatrixConfig& c, const std::string& ra
       if (c.selftest.value("crashAtSize", "") == size) r.selftestCrash = true;
       if (c.selftest.value("sleepAtSize", "") == size) r.selftestSleepSeconds = c.selftest.value("sleepSeconds", 60.0);
     }
-    if (!findAlgorithm(algo)) cell.skipReason = "algorithm '" + algo + "' is not built (registered: " + algorithmList() + ")";
-    else if (!d.missing.empty()) cell.skipReason = d.missing;
+    if (isPeerAlgorithm(algo)) cell.skipReason = peerUnavailableReason(algo);
+    else if (!findAlgorithm(algo)) cell.skipReason = "algorithm '" + algo + "' is not built (registered: " + algorithmList() + ")";
+    if (cell.skipReason.empty() && !d.missing.empty()) cell.skipReason = d.missing;
     cells.push_back(std::move(cell));
   };
   for (std::size_t di = 0; di < c.datasets.size(); ++di) {

@@ -18,8 +18,10 @@
 #include "child_process.h"
 #include "commands.h"
 #include "json_report.h"
+#include "peer_dispatch.h"
 #include "perf_counters.h"
 #include "run_args.h"
+#include "run_result.h"
 #include "scene.h"
 
 namespace umvr {
@@ -28,25 +30,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// CPU time of the whole process (all render threads): robust where the machine is shared,
-// unlike the wall clock, which also counts the time other processes held the cores.
-double processCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-
-nlohmann::json timingJson(const std::vector<double>& v);
-
-nlohmann::json meshJson(const Mesh& mesh) {
-  return {{"label", mesh.label},
-          {"vertices", mesh.points.size()},
-          {"cells", mesh.cellCount()},
-          {"cellType", mesh.cellType == CellType::Tet ? "tet" : "hex"},
-          {"zeroVolumeCells", mesh.zeroVolumeCells},
-          {"meshBytes", mesh.bytes()}};
-}
 
 nlohmann::json baseResult(const RunArgs& a) {
   return {{"status", "ok"}, {"parameters", parametersJson(a)}, {"context", buildContext()}};
@@ -69,16 +52,6 @@ int selftestAllocate(const RunArgs& a) {
   return 0;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-nlohmann::json timingJson(const std::vector<double>& v) {
-  return {{"median", median(v)}, {"min", *std::min_element(v.begin(), v.end())}, {"all", v}};
-}
-
 int runOne(const RunArgs& a) {
   if (std::filesystem::path(a.out).extension() != ".json")
     throw InputError("--out: expected a .json file, got '" + a.out + "'");
@@ -86,6 +59,7 @@ int runOne(const RunArgs& a) {
     throw InputError("--image: unknown image extension in '" + a.image + "' (png, exr, pfm, tif)");
   if (a.selftestAllocate) return selftestAllocate(a);
   if (a.algorithm.empty() && !a.loadOnly) throw InputError("--algorithm: required (" + algorithmList() + ")");
+  if (isPeerAlgorithm(a.algorithm) && !a.loadOnly) execPeer(a);
 
   if (a.counters == "cachegrind") {
     nlohmann::json j = runUnderCacheSimulator(a, a.out + "." + std::to_string(getpid()));
@@ -157,12 +131,7 @@ int runOne(const RunArgs& a) {
 
   j["algorithm"] = a.algorithm;
   j["displayName"] = std::string(findAlgorithm(a.algorithm)->displayName);
-  j["view"] = {{"dir", {view.dir.x, view.dir.y, view.dir.z}},
-               {"up", {view.up.x, view.up.y, view.up.z}},
-               {"center", {view.center.x, view.center.y, view.center.z}},
-               {"width", view.width},
-               {"imageWidth", view.imageWidth},
-               {"imageHeight", view.imageHeight}};
+  j["view"] = viewJson(view);
   j["integrator"] = integratorName(integrator.kind());
   j["threads"] = a.threads;
   j["prepareSeconds"] = prepareSeconds;

@@ -14,6 +14,8 @@ import shutil
 import signal
 import subprocess
 import sys
+import tempfile
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -313,22 +315,39 @@ def measure(umvr, algorithm, dataset, scene_args, size, image, result, integrato
     for o in options:
         cmd += ["--option", o]
     t0 = time.monotonic()
-    try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired:
-        return RenderResult(False, f"hang (> {timeout:g} s)", time.monotonic() - t0, {}, ""), None, None
-    err = p.stderr.strip()
-    if p.returncode != 0:
-        status = (f"crash ({signal.Signals(-p.returncode).name})" if p.returncode < 0 else
-                  "rejected: " + (err.splitlines()[-1] if err else "").removeprefix("umvr: ") if p.returncode == 2
-                  else f"error (exit {p.returncode})")
+    returncode, err, peak_rss = _run_with_rusage(cmd, timeout)
+    if returncode is None:
+        return RenderResult(False, f"hang (> {timeout:g} s)", time.monotonic() - t0, {}, err), None, None
+    if returncode != 0:
+        status = (f"crash ({signal.Signals(-returncode).name})" if returncode < 0 else
+                  "rejected: " + (err.splitlines()[-1] if err else "").removeprefix("umvr: ") if returncode == 2
+                  else f"error (exit {returncode})")
         return RenderResult(False, status, time.monotonic() - t0, {}, err), None, None
     try:
         j = json.loads(Path(result).read_text())
+        j["rss"] = {"peakBytes": peak_rss, "source": "wait4 ru_maxrss of the umvr run process (max over it and "
+                    "the children it waited for)"}
         rs = j["renderSeconds"]
         return RenderResult(True, "ok", time.monotonic() - t0, j, err), float(rs["median"]), float(rs["min"])
     except (OSError, json.JSONDecodeError, KeyError, TypeError) as e:
         return RenderResult(False, f"error (unreadable umvr run result: {e})", time.monotonic() - t0, {}, err), None, None
+
+
+def _run_with_rusage(cmd, timeout):
+    """Run cmd; (exit status or None on timeout, stderr, peak RSS bytes from wait4)."""
+    with tempfile.TemporaryFile() as errf:
+        p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=errf)
+        timer = threading.Timer(timeout, p.kill) if timeout else None
+        if timer:
+            timer.start()
+        _, status, usage = os.wait4(p.pid, 0)
+        p.returncode = os.waitstatus_to_exitcode(status)
+        timed_out = bool(timer) and not timer.is_alive()
+        if timer:
+            timer.cancel()
+        errf.seek(0)
+        err = errf.read().decode(errors="replace").strip()
+    return (None if timed_out else p.returncode), err, usage.ru_maxrss * 1024
 
 
 def diff(umvr, a, b, thresholds=(1e-3, 1e-6), heatmap=None):

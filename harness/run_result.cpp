@@ -1,0 +1,42 @@
+#include "run_result.h"
+
+#include <algorithm>
+#include <ctime>
+
+namespace umvr {
+
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+nlohmann::json timingJson(const std::vector<double>& v) {
+  return {{"median", median(v)}, {"min", *std::min_element(v.begin(), v.end())}, {"all", v}};
+}
+
+nlohmann::json meshJson(const Mesh& mesh) {
+  return {{"label", mesh.label},
+          {"vertices", mesh.points.size()},
+          {"cells", mesh.cellCount()},
+          {"cellType", mesh.cellType == CellType::Tet ? "tet" : "hex"},
+          {"zeroVolumeCells", mesh.zeroVolumeCells},
+          {"meshBytes", mesh.bytes()}};
+}
+
+nlohmann::json viewJson(const View& view) {
+  return {{"dir", {view.dir.x, view.dir.y, view.dir.z}},
+          {"up", {view.up.x, view.up.y, view.up.z}},
+          {"center", {view.center.x, view.center.y, view.center.z}},
+          {"width", view.width},
+          {"imageWidth", view.imageWidth},
+          {"imageHeight", view.imageHeight}};
+}
+
+}  // namespace umvr

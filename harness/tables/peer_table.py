@@ -1,0 +1,142 @@
+#!/usr/bin/python3
+"""make peer-table: the VTK peers (vtk-bunyk, vtk-zsweep) beside our renderers (issue 14).
+
+For each dataset and size: the reference image once (`umvr render --algorithm reference`),
+then every renderer through `umvr run` (one process each, one thread, --repeat frames, the
+same mesh, view and transfer function; ours with --integrator exact, the peers with VTK's
+linear integrator), its peak RSS from wait4, and `umvr diff` against the reference. A peer
+that fails is a row with its reason, and VTK's warnings are counted from its stderr.
+
+Output: results/peers.md (the table), results/peers.json (every number of it), raw
+`umvr run` results under results/peers/raw/, PNGs under results/images/peers/<dataset>-<size>/
+for the peer gallery (plots/plot_peer_gallery.py). Float images stay in build/peer-table/.
+"""
+import argparse
+import json
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "accuracy"))
+from accuracy_common import (SOURCE_DIR, AccuracyError, Notes, context_line, diff, discover_datasets,  # noqa: E402
+                             fail, fmt, measure, render, to_png, umvr_binary, write_atomic)
+
+PEERS = ["vtk-bunyk", "vtk-zsweep"]
+DISPLAY = {"vfray": "VF-Ray", "bunyk": "Bunyk", "zsweep": "ZSweep", "vtk-bunyk": "VTK Bunyk",
+           "vtk-zsweep": "VTK ZSweep", "meray": "ME-Ray", "emeray": "EME-Ray"}
+
+
+def warnings_in(stderr):
+    return sum(1 for line in stderr.splitlines() if "Warning" in line or "ERROR" in line or "(WARN)" in line)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--umvr", help="umvr binary (default: $UMVR, else build/bin/umvr)")
+    ap.add_argument("--datasets", nargs="+", default=["blunt", "spx", "post"])
+    ap.add_argument("--sizes", nargs="+", type=int, default=[512, 1024, 2048])
+    ap.add_argument("--algorithms", nargs="*", default=["vfray", "bunyk", "zsweep"],
+                    help="our renderers measured in the same run, for comparison")
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--timeout", type=float, default=1800, help="seconds allowed for one run")
+    ap.add_argument("--reference-threads", type=int, default=2, help="the reference image does not depend on it")
+    ap.add_argument("--note", default="", help="a line for the table's header (e.g. the machine's load)")
+    ap.add_argument("--work", default=str(SOURCE_DIR / "build" / "peer-table"))
+    ap.add_argument("--results", default=str(SOURCE_DIR / "results"))
+    args = ap.parse_args()
+    try:
+        umvr = umvr_binary(args.umvr)
+        notes = Notes()
+        datasets = discover_datasets(umvr, notes, args.datasets)
+        datasets = [d for d in datasets if d.name in args.datasets]
+        if not datasets:
+            raise AccuracyError("none of the datasets is built (run `make datasets`)")
+        results, work = Path(args.results), Path(args.work)
+        report = {"context": context_line(umvr), "note": args.note, "repeat": args.repeat, "rows": []}
+        for ds in datasets:
+            for size in args.sizes:
+                report["rows"] += measure_cell(umvr, ds, size, args, work, results, notes)
+        report["notes"] = notes.lines
+        write_atomic(results / "peers.json", json.dumps(report, indent=2) + "\n")
+        write_atomic(results / "peers.md", markdown(report, args))
+        print(f"peer-table: wrote {results / 'peers.md'} and {results / 'peers.json'}", file=sys.stderr)
+    except AccuracyError as e:
+        fail(str(e))
+
+
+def measure_cell(umvr, ds, size, args, work, results, notes):
+    cell = f"{ds.name}-{size}"
+    cell_work, images = work / cell, results / "images" / "peers" / cell
+    images.mkdir(parents=True, exist_ok=True)
+    ref_img = cell_work / "reference.exr"
+    ref = render(umvr, "reference", ds.args, size, ref_img, cell_work / "reference.json",
+                 threads=args.reference_threads, timeout=args.timeout)
+    if not ref.ok:
+        notes.add(f"{cell}: reference failed ({ref.status}); errors not computed")
+    elif to_png(ref_img, images / "reference.png") is False:
+        notes.add("oiiotool missing (openimageio-tools): no PNGs for the gallery")
+    rows = []
+    for algo in args.algorithms + PEERS:
+        img = cell_work / f"{algo}.exr"
+        raw = results / "peers" / "raw" / cell / f"{algo}.json"
+        raw.parent.mkdir(parents=True, exist_ok=True)
+        r, med, _ = measure(umvr, algo, ds.name, ds.args, size, img, raw, "exact", (), args.repeat, args.timeout)
+        row = {"dataset": ds.name, "size": size, "algorithm": algo, "peer": algo in PEERS, "status": r.status,
+               "vtkWarnings": warnings_in(r.stderr) if algo in PEERS else None}
+        if r.ok:
+            j = r.stats
+            row.update({"renderSeconds": med, "renderCpuSeconds": j["renderCpuSeconds"]["median"],
+                        "prepareSeconds": j["prepareSeconds"], "peakRssBytes": j["rss"]["peakBytes"],
+                        "selfPeakRssBytes": j.get("selfPeakRssBytes"), "integrator": j["integrator"]})
+            write_atomic(raw, json.dumps(j, indent=2) + "\n")
+            to_png(img, images / f"{algo}.png")
+            if ref.ok:
+                d = diff(umvr, img, ref_img, heatmap=images / f"{algo}-vs-reference.png")
+                row.update({"maxAbs": d["maxAbs"], "rms": d["rms"], "over1e-3": d["overBy"][1e-3],
+                            "pixels": d["pixels"]})
+        else:
+            row["stderrTail"] = r.stderr.splitlines()[-5:]
+            notes.add(f"{cell} {algo}: {r.status}")
+        print(f"peer-table: {cell} {algo}: {r.status}" + (f", render {med:.3f} s" if r.ok else ""), file=sys.stderr)
+        rows.append(row)
+    return rows
+
+
+def mib(b):
+    return "—" if b is None else f"{b / 2**20:.0f}"
+
+
+def markdown(report, args):
+    out = ["# The VTK peers beside our renderers", "",
+           "Generated by `make peer-table` (harness/tables/peer_table.py); every number is in",
+           "results/peers.json, raw `umvr run` results under results/peers/raw/. Do not edit by hand.", "",
+           f"- Build and machine: {report['context']}",
+           f"- One thread, {report['repeat']} frames per run (median), the default view and transfer function of "
+           "each dataset; ours with `--integrator exact`, the peers with VTK's "
+           "vtkUnstructuredGridLinearRayIntegrator (peers/vtk/README.md lists how they differ).",
+           "- Render: wall seconds of one frame (median); CPU: the process's CPU seconds for it. The peers' "
+           "frame is one vtkRenderWindow::Render (their traversal, compositing and texture draw); their "
+           "first frame, which includes VTK's set-up, is the Prepare column.",
+           "- Peak RSS: wait4 of the `umvr run` process tree (for the peers it includes xvfb-run's Xvfb when "
+           "that is larger; 'own' is the peer process alone, getrusage at exit).",
+           "- Error: largest channel difference and RMS against the brute-force reference image.", ""]
+    if report.get("note"):
+        out += [f"**{report['note']}**", ""]
+    out += ["| Dataset | Size | Renderer | Status | Render s | CPU s | Prepare s | Peak RSS MiB (own) | "
+            "Max error | RMS error | Pixels > 1e-3 | VTK warnings |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in report["rows"]:
+        ok = r["status"] == "ok"
+        rss = f"{mib(r.get('peakRssBytes'))} ({mib(r.get('selfPeakRssBytes'))})" if ok else "—"
+        out.append("| " + " | ".join([
+            r["dataset"], f"{r['size']}²", DISPLAY.get(r["algorithm"], r["algorithm"]), r["status"],
+            fmt(r.get("renderSeconds")) if ok else "—", fmt(r.get("renderCpuSeconds")) if ok else "—",
+            fmt(r.get("prepareSeconds")) if ok else "—", rss,
+            fmt(r.get("maxAbs")) if "maxAbs" in r else "—", fmt(r.get("rms")) if "rms" in r else "—",
+            str(r.get("over1e-3", "—")), "—" if r["vtkWarnings"] is None else str(r["vtkWarnings"])]) + " |")
+    if report.get("notes"):
+        out += ["", "Notes:"] + [f"- {n}" for n in report["notes"]]
+    return "\n".join(out) + "\n"
+
+
+if __name__ == "__main__":
+    main()

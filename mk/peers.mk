@@ -1,0 +1,17 @@
+# The VTK peers (issue 14, peers/vtk/README.md): VTK 9.1's Bunyk ray caster and ZSweep mapper
+# beside our renderers. umvr-vtk-peer is built with `make build` when CMake finds VTK.
+#   make peer-table                the peer table (results/peers.md) for Blunt, SPX, Post at 512^2-2048^2
+#   make peer-table PEER_SIZES=512 one size only
+# Variables: PEER_DATASETS="blunt spx post", PEER_ALGORITHMS="vfray bunyk zsweep" (ours, measured
+# in the same run), PEER_NOTE="..." (a line for the table's header), NO_DATA=1.
+PEER_SIZES      ?= 512 1024 2048
+PEER_DATASETS   ?= blunt spx post
+PEER_ALGORITHMS ?= vfray bunyk zsweep
+
+.PHONY: peer-table
+
+peer-table: build accuracy-data
+	@test -x $(BUILD)/bin/umvr-vtk-peer || { echo "peer-table: $(BUILD)/bin/umvr-vtk-peer is not built (needs libvtk9-dev: make deps, then make build)"; exit 1; }
+	$(ACC_UMVR) $(PY) harness/tables/peer_table.py --sizes $(PEER_SIZES) --datasets $(PEER_DATASETS) \
+	  --algorithms $(PEER_ALGORITHMS) $(if $(PEER_NOTE),--note "$(PEER_NOTE)")
+	$(PY) plots/plot_peer_gallery.py
