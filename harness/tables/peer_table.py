@@ -52,12 +52,13 @@ def main():
             raise AccuracyError("none of the datasets is built (run `make datasets`)")
         results, work = Path(args.results), Path(args.work)
         report = {"context": context_line(umvr), "note": args.note, "repeat": args.repeat, "rows": []}
+        # The table is rewritten after every cell, so that an interrupted run keeps what it measured.
         for ds in datasets:
             for size in args.sizes:
                 report["rows"] += measure_cell(umvr, ds, size, args, work, results, notes)
-        report["notes"] = notes.lines
-        write_atomic(results / "peers.json", json.dumps(report, indent=2) + "\n")
-        write_atomic(results / "peers.md", markdown(report, args))
+                report["notes"] = notes.lines
+                write_atomic(results / "peers.json", json.dumps(report, indent=2) + "\n")
+                write_atomic(results / "peers.md", markdown(report, args))
         print(f"peer-table: wrote {results / 'peers.md'} and {results / 'peers.json'}", file=sys.stderr)
     except AccuracyError as e:
         fail(str(e))

@@ -2,7 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+
+#include <nlohmann/json.hpp>
 
 #include "common/error.h"
 #include "harness/footprint.h"
@@ -97,6 +105,33 @@ TEST(VtkPeer, NamesAndHexMeshes) {
   EXPECT_FALSE(parsePeer("bunyk"));
   const Mesh hex = makeBuiltin("cube-3-hex");
   EXPECT_THROW(VtkPeer(PeerKind::Bunyk, hex, fitView(hex, {0, 0, -1}, {0, 1, 0}, 8, 8), opaque(hex)), InputError);
+}
+
+// `umvr run --algorithm vtk-bunyk` hands over to umvr-vtk-peer and gets the run contract's
+// result (the test itself runs under xvfb-run, so DISPLAY is set and no second X starts).
+TEST(VtkPeer, UmvrRunDispatchesToThePeer) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("umvr-peer-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "r.json").string(), image = (dir / "r.pfm").string();
+  const std::string cmd = std::string(UMVR_EXE) + " run --algorithm vtk-bunyk --mesh builtin:cube-4-tet5 --size 40x30" +
+                          " --repeat 2 --out " + out + " --image " + image + " 2>/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream f(out);
+  const nlohmann::json j = nlohmann::json::parse(f);
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["algorithm"], "vtk-bunyk");
+  EXPECT_EQ(j["integrator"], "vtk-linear");
+  EXPECT_EQ(j["renderSeconds"]["all"].size(), 2u);
+  EXPECT_EQ(j["view"]["imageWidth"], 40);
+  EXPECT_GT(j["selfPeakRssBytes"].get<double>(), 0);
+  const Image img = Image::read(image);
+  EXPECT_EQ(img.width(), 40);
+  // A bad option is refused before any output is written.
+  const std::string bad = std::string(UMVR_EXE) + " run --algorithm vtk-bunyk --mesh builtin:cube-4-tet5 --threads 2 --out " +
+                          (dir / "bad.json").string() + " 2>/dev/null";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad.json"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
