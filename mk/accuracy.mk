@@ -41,7 +41,7 @@ robustness: build accuracy-hardcases
 
 # Every figure; a figure whose input is missing fails with its message, the others are still
 # drawn, and the target fails at the end naming the ones that did not.
-PLOT_SCRIPTS = plot_resolution plot_paper_ratios plot_cache plot_speed_vs_error plot_gallery
+PLOT_SCRIPTS = plot_resolution plot_paper_ratios plot_cache plot_speed_vs_error plot_gallery plot_peer_gallery
 plots:
 	@failed=""; for p in $(PLOT_SCRIPTS); do \
 	  echo "plots: $$p"; $(PY) plots/$$p.py || failed="$$failed $$p"; done; \
