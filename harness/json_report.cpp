@@ -27,15 +27,24 @@ nlohmann::json toJson(const FrameStats& s) {
 nlohmann::json toJson(const MemoryReport& r) {
   nlohmann::json e = nlohmann::json::array();
   for (const auto& m : r.entries)
-    e.push_back({{"name", m.name}, {"lifetime", lifetimeName(m.lifetime)}, {"currentBytes", m.currentBytes},
-                 {"peakBytes", m.peakBytes}});
-  return {{"structures", e}, {"peakTotalBytes", r.peakTotalBytes}, {"persistentBytes", r.persistentBytes()}};
+    e.push_back({{"name", m.name}, {"lifetime", lifetimeName(m.lifetime)}, {"account", accountName(m.account)},
+                 {"currentBytes", m.currentBytes}, {"peakBytes", m.peakBytes}});
+  return {{"structures", e},
+          {"peakTotalBytes", r.peakTotalBytes},
+          {"persistentBytes", r.persistentBytes()},
+          {"statisticsPeakBytes", r.statisticsPeakBytes}};
 }
 
 nlohmann::json toJson(const CountingResource& res) {
   nlohmann::json s = nlohmann::json::object();
-  for (const auto* n : res.structures()) s[n->name()] = {{"currentBytes", n->currentBytes()}, {"peakBytes", n->peakBytes()}};
-  return {{"currentBytes", res.currentBytes()}, {"peakBytes", res.peakBytes()}, {"structures", s}};
+  for (const auto* n : res.structures())
+    s[n->name()] = {{"currentBytes", n->currentBytes()}, {"peakBytes", n->peakBytes()}, {"account", accountName(n->account())}};
+  // currentBytes and peakBytes are the algorithm's; statistics-only structures are apart.
+  return {{"currentBytes", res.currentBytes()},
+          {"peakBytes", res.peakBytes()},
+          {"statisticsCurrentBytes", res.statisticsCurrentBytes()},
+          {"statisticsPeakBytes", res.statisticsPeakBytes()},
+          {"structures", s}};
 }
 
 nlohmann::json toJson(const MeshInfo& i) {

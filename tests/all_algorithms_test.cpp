@@ -66,6 +66,14 @@ TEST_P(EveryAlgorithm, MemoryReportAgreesWithTheCountingResource) {
       << "after a frame";
   EXPECT_LE(double(report.peakTotalBytes), 1.01 * memory.peakBytes() + 64);
   EXPECT_GE(double(report.peakTotalBytes), 0.99 * memory.peakBytes() - 64);
+  // Statistics-only structures are reported apart, in the account they were allocated in.
+  EXPECT_EQ(report.statisticsCurrentBytes(), memory.statisticsCurrentBytes());
+  EXPECT_EQ(report.statisticsPeakBytes, memory.statisticsPeakBytes());
+  for (const auto* named : memory.structures()) {
+    if (const MemoryEntry* e = report.find(named->name())) {
+      EXPECT_EQ(e->account, named->account()) << named->name();
+    }
+  }
   EXPECT_GT(stats.rays, 0u);
   EXPECT_EQ(image.nanPixels(), 0u);
 }

@@ -70,7 +70,7 @@ void BunykRenderer<Real>::prepare(const Mesh& mesh, CountingResource& memory) {
   topology_->build(mesh);
   frame_ = std::make_unique<BunykFrame<Real>>(memory);
   peakViewVertices_ = peakFaceParams_ = peakOffsets_ = peakEntries_ = 0;
-  peakTotalBytes_ = topology_->preparePeakBytes;
+  peakTotalBytes_ = std::max(topology_->countPeakBytes, topology_->bytes());
 }
 
 template <class Real>
@@ -190,11 +190,12 @@ MemoryReport BunykRenderer<Real>::memory() const {
   MemoryReport r;
   if (!topology_) return r;
   const BunykTopology& t = *topology_;
-  r.entries = {{"faces", Lifetime::Persistent, capacityBytes(t.faces), t.facesPeakBytes},
-               {"cellFaces", Lifetime::Persistent, capacityBytes(t.cellFaces), capacityBytes(t.cellFaces)},
-               {"referredByOffsets", Lifetime::Persistent, capacityBytes(t.referredByOffsets),
-                capacityBytes(t.referredByOffsets)},
-               {"referredByFaces", Lifetime::Persistent, capacityBytes(t.referredByFaces), t.referredByPeakBytes}};
+  auto persistent = [](const char* name, const auto& v) {
+    return MemoryEntry{name, Lifetime::Persistent, capacityBytes(v), capacityBytes(v)};
+  };
+  r.entries = {persistent("faces", t.faces), persistent("cellFaces", t.cellFaces),
+               persistent("referredByOffsets", t.referredByOffsets), persistent("referredByFaces", t.referredByFaces),
+               {"faceBuildScratch", Lifetime::Persistent, 0, t.scratchPeakBytes}};
   if (frame_) {
     const BunykFrame<Real>& f = *frame_;
     r.entries.push_back({"viewVertices", Lifetime::PerFrame, capacityBytes(f.viewVertices), peakViewVertices_});

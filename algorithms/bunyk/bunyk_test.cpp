@@ -97,6 +97,21 @@ TEST(Bunyk, FaceListMatchesIndependentCount) {
   }
 }
 
+// prepare sizes every persistent structure exactly (a counting pass first): its peak is what
+// it keeps, not an upper-bound layout shrunk afterwards.
+TEST(Bunyk, PrepareHoldsNoMoreThanItKeeps) {
+  for (GridSplit split : {GridSplit::Tet5, GridSplit::Hex}) {
+    const Mesh mesh = makeShape("cavity", 6, split);
+    CountingResource memory;
+    auto renderer = createRenderer("bunyk", Options{});
+    renderer->prepare(mesh, memory);
+    EXPECT_EQ(memory.peakBytes(), memory.currentBytes());
+    EXPECT_EQ(renderer->memory().peakTotalBytes, memory.currentBytes());
+    EXPECT_GT(memory.find("faceBuildScratch")->peakBytes(), 0u);
+    EXPECT_EQ(memory.find("faceBuildScratch")->currentBytes(), 0u);
+  }
+}
+
 TEST(Bunyk, MemoryMatchesCountingResource) {
   for (const std::string precision : {"float", "double"}) {
     const auto scenes = hardScenes(33);
@@ -114,11 +129,14 @@ TEST(Bunyk, MemoryMatchesCountingResource) {
       renderer->render(view, integrator, image, stats);
     }
     const MemoryReport report = renderer->memory();
-    ASSERT_EQ(report.entries.size(), 8u);
+    ASSERT_EQ(report.entries.size(), 9u);
     for (const MemoryEntry& e : report.entries) {
       const auto* counted = memory.find(e.name);
       ASSERT_NE(counted, nullptr) << e.name;
-      EXPECT_GT(e.currentBytes, 0u) << e.name;
+      // The counting pass's scratch is freed before prepare returns.
+      if (e.name != "faceBuildScratch") {
+        EXPECT_GT(e.currentBytes, 0u) << e.name;
+      }
       EXPECT_NEAR(double(e.currentBytes), double(counted->currentBytes()), 0.01 * counted->currentBytes()) << e.name;
       EXPECT_NEAR(double(e.peakBytes), double(counted->peakBytes()), 0.01 * counted->peakBytes()) << e.name;
     }

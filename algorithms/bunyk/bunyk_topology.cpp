@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "../common/cell_topology.h"
+#include "../common/use_set.h"
 
 namespace umvr {
 namespace {
@@ -16,29 +17,52 @@ bool sameOrientation(const Tri& t, const Tri& s) {
 
 }  // namespace
 
+// Is cell c's triangle t a face no earlier triangle holds (an earlier cell's, or an earlier
+// one of c itself: a degenerate cell may repeat one)? Decides both the count and the fill, so
+// the two passes agree by construction.
+bool BunykTopology::isNewFace(const Mesh& mesh, const UseSet& cellsAt, std::uint32_t c, const Tri* tris, int t) {
+  const Tri s = sortedTri(tris[t]);
+  for (int u = 0; u < t; ++u)
+    if (sortedTri(tris[u]) == s) return false;
+  for (const std::uint32_t* k = cellsAt.begin(s[0]); k != cellsAt.end(s[0]); ++k)
+    if (*k < c && cellHasTriangle(mesh, *k, s)) return false;
+  return true;
+}
+
 void BunykTopology::build(const Mesh& mesh) {
   const std::size_t cells = mesh.cellCount(), vertices = mesh.points.size();
   const int perCell = trianglesPerCell(mesh.cellType);
   Tri tris[12];
 
-  // Lay out referredBy with room for every cell triangle touching each vertex (an upper
-  // bound: an interior face is counted twice), unused slots holding kNoFace; compacted below.
+  // Count the faces and each vertex's referredBy length first, through a temporary Use_Set
+  // (the cells at each vertex), so that every persistent structure is allocated once at its
+  // exact size: the peak is what the frame holds, not an upper-bound layout.
+  std::size_t faceCount = 0;
   referredByOffsets.assign(vertices + 1, 0);
-  for (std::size_t c = 0; c < cells; ++c) {
-    const int n = cellTriangles(mesh, c, tris);
-    for (int t = 0; t < n; ++t)
-      for (std::uint32_t v : tris[t]) ++referredByOffsets[v + 1];
+  {
+    const UseSet cellsAt(mesh, scratch_, scratch_);
+    scratchPeakBytes = cellsAt.bytes();
+    countPeakBytes = scratchPeakBytes + capacityBytes(referredByOffsets);
+    for (std::uint32_t c = 0; c < cells; ++c) {
+      const int n = cellTriangles(mesh, c, tris);
+      for (int t = 0; t < n; ++t)
+        if (isNewFace(mesh, cellsAt, c, tris, t)) {
+          ++faceCount;
+          for (std::uint32_t v : tris[t]) ++referredByOffsets[v + 1];
+        }
+    }
   }
   for (std::size_t v = 0; v < vertices; ++v) referredByOffsets[v + 1] += referredByOffsets[v];
   referredByFaces.assign(referredByOffsets[vertices], kNoFace);
   auto append = [&](std::uint32_t v, std::uint32_t f) {
     std::uint32_t k = referredByOffsets[v];
-    while (referredByFaces[k] != kNoFace) ++k;  // the bound guarantees a free slot
+    while (referredByFaces[k] != kNoFace) ++k;  // the count guarantees a free slot
     referredByFaces[k] = f;
   };
 
   faces.clear();
-  faces.reserve(cells * std::size_t(perCell));
+  faces.shrink_to_fit();
+  faces.reserve(faceCount);
   cellFaces.assign(cells * std::size_t(perCell), kNoFace);
   nonManifoldTriangles = 0;
   for (std::size_t c = 0; c < cells; ++c) {
@@ -46,7 +70,7 @@ void BunykTopology::build(const Mesh& mesh) {
     for (int t = 0; t < n; ++t) {
       const Tri s = sortedTri(tris[t]);
       const int slot = sameOrientation(tris[t], s) ? 0 : 1;
-      // Look the face up among those already referring to its lowest vertex.
+      // Look the face up among those already referring to its lowest vertex (the paper's way).
       std::uint32_t found = kNoFace;
       for (std::uint32_t k = referredByOffsets[s[0]]; k < referredByOffsets[s[0] + 1]; ++k) {
         const std::uint32_t f = referredByFaces[k];
@@ -75,34 +99,14 @@ void BunykTopology::build(const Mesh& mesh) {
       cellFaces[c * std::size_t(perCell) + std::size_t(t)] = found;
     }
   }
-  facesPeakBytes = capacityBytes(faces);
-  referredByPeakBytes = capacityBytes(referredByFaces);
-  const std::uint64_t beforeShrink =
-      facesPeakBytes + referredByPeakBytes + capacityBytes(cellFaces) + capacityBytes(referredByOffsets);
-
-  // Compact referredBy in place to its exact size.
-  std::uint32_t write = 0;
-  for (std::size_t v = 0; v < vertices; ++v) {
-    const std::uint32_t begin = referredByOffsets[v], end = referredByOffsets[v + 1];
-    referredByOffsets[v] = write;
-    for (std::uint32_t k = begin; k < end && referredByFaces[k] != kNoFace; ++k) referredByFaces[write++] = referredByFaces[k];
-  }
-  referredByOffsets[vertices] = write;
-  referredByFaces.resize(write);
-  // shrink_to_fit reallocates (when it shrinks): old and new blocks coexist for a moment.
-  const std::uint64_t referredByUpperBytes = referredByPeakBytes, facesUpperBytes = facesPeakBytes;
-  referredByFaces.shrink_to_fit();
-  faces.shrink_to_fit();
-  const std::uint64_t referredByBytes = capacityBytes(referredByFaces), facesBytes = capacityBytes(faces);
-  const std::uint64_t referredByExtra = referredByBytes != referredByUpperBytes ? referredByBytes : 0;
-  const std::uint64_t facesExtra = facesBytes != facesUpperBytes ? facesBytes : 0;
-  referredByPeakBytes += referredByExtra;
-  facesPeakBytes += facesExtra;
-  preparePeakBytes = std::max(beforeShrink + referredByExtra,
-                              beforeShrink - referredByUpperBytes + referredByBytes + facesExtra);
 
   boundaryFaces = 0;
   for (const BunykFace& f : faces) boundaryFaces += f.boundary();
+}
+
+std::uint64_t BunykTopology::bytes() const {
+  return capacityBytes(faces) + capacityBytes(cellFaces) + capacityBytes(referredByOffsets) +
+         capacityBytes(referredByFaces);
 }
 
 }  // namespace umvr

@@ -8,6 +8,7 @@
 
 #include "../common/memory.h"
 #include "../common/mesh.h"
+#include "../common/use_set.h"
 
 namespace umvr {
 
@@ -30,12 +31,14 @@ struct BunykTopology {
       : faces(memory.named("faces")),
         cellFaces(memory.named("cellFaces")),
         referredByOffsets(memory.named("referredByOffsets")),
-        referredByFaces(memory.named("referredByFaces")) {}
+        referredByFaces(memory.named("referredByFaces")),
+        scratch_(memory.named("faceBuildScratch")) {}
 
   // Build everything from the mesh. Faces are deduplicated through referredBy, as in the
   // paper: a cell's triangle is looked up among the faces already referring to its lowest
-  // vertex.
+  // vertex. A first pass counts them (faceBuildScratch, freed before build returns).
   void build(const Mesh& mesh);
+  std::uint64_t bytes() const;  // the four persistent structures
 
   std::pmr::vector<BunykFace> faces;
   std::pmr::vector<std::uint32_t> cellFaces;          // trianglesPerCell per cell, cellTriangles order
@@ -43,9 +46,12 @@ struct BunykTopology {
   std::pmr::vector<std::uint32_t> referredByFaces;    // faces using each vertex
   std::size_t boundaryFaces = 0;
   std::size_t nonManifoldTriangles = 0;  // a third cell on a face (not representable; ignored)
-  // Peak bytes of faces and referredByFaces during the build (upper-bound layouts, shrunk).
-  std::uint64_t facesPeakBytes = 0, referredByPeakBytes = 0;
-  std::uint64_t preparePeakBytes = 0;  // the most all four held at once during the build
+  // The counting pass's temporary Use_Set, and what was held with it (the offsets).
+  std::uint64_t scratchPeakBytes = 0, countPeakBytes = 0;
+
+ private:
+  static bool isNewFace(const Mesh& mesh, const UseSet& cellsAt, std::uint32_t c, const Tri* tris, int t);
+  std::pmr::memory_resource* scratch_;
 };
 
 }  // namespace umvr

@@ -1,6 +1,7 @@
 #include "memory.h"
 
 #include <new>
+#include <stdexcept>
 
 namespace umvr {
 
@@ -13,6 +14,8 @@ const char* lifetimeName(Lifetime l) {
   return "?";
 }
 
+const char* accountName(Account a) { return a == Account::Statistics ? "statistics" : "algorithm"; }
+
 void CountingResource::add(std::atomic<std::uint64_t>& current, std::atomic<std::uint64_t>& peak,
                            std::uint64_t bytes) {
   const std::uint64_t now = current.fetch_add(bytes) + bytes;
@@ -24,20 +27,33 @@ void CountingResource::add(std::atomic<std::uint64_t>& current, std::atomic<std:
 void* CountingResource::Named::do_allocate(std::size_t bytes, std::size_t align) {
   void* p = ::operator new(bytes, std::align_val_t(align));
   add(current_, peak_, bytes);
-  add(owner_.current_, owner_.peak_, bytes);
+  if (account_ == Account::Statistics)
+    add(owner_.statisticsCurrent_, owner_.statisticsPeak_, bytes);
+  else
+    add(owner_.current_, owner_.peak_, bytes);
   return p;
 }
 
 void CountingResource::Named::do_deallocate(void* p, std::size_t bytes, std::size_t align) {
   ::operator delete(p, bytes, std::align_val_t(align));
   current_ -= bytes;
-  owner_.current_ -= bytes;
+  (account_ == Account::Statistics ? owner_.statisticsCurrent_ : owner_.current_) -= bytes;
 }
 
 std::pmr::memory_resource* CountingResource::named(const std::string& name) {
+  return resource(name, Account::Algorithm);
+}
+
+std::pmr::memory_resource* CountingResource::statistics(const std::string& name) {
+  return resource(name, Account::Statistics);
+}
+
+std::pmr::memory_resource* CountingResource::resource(const std::string& name, Account account) {
   std::lock_guard lock(mutex_);
   auto& slot = named_[name];
-  if (!slot) slot = std::make_unique<Named>(*this, name);
+  if (!slot) slot = std::make_unique<Named>(*this, name, account);
+  if (slot->account() != account)
+    throw std::logic_error("CountingResource: structure " + name + " asked for in two accounts");
   return slot.get();
 }
 
@@ -57,13 +73,21 @@ std::vector<const CountingResource::Named*> CountingResource::structures() const
 std::uint64_t MemoryReport::persistentBytes() const {
   std::uint64_t s = 0;
   for (const auto& e : entries)
-    if (e.lifetime == Lifetime::Persistent) s += e.currentBytes;
+    if (e.lifetime == Lifetime::Persistent && e.account == Account::Algorithm) s += e.currentBytes;
   return s;
 }
 
 std::uint64_t MemoryReport::currentBytes() const {
   std::uint64_t s = 0;
-  for (const auto& e : entries) s += e.currentBytes;
+  for (const auto& e : entries)
+    if (e.account == Account::Algorithm) s += e.currentBytes;
+  return s;
+}
+
+std::uint64_t MemoryReport::statisticsCurrentBytes() const {
+  std::uint64_t s = 0;
+  for (const auto& e : entries)
+    if (e.account == Account::Statistics) s += e.currentBytes;
   return s;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory_resource>
+#include <stdexcept>
 
 #include "cell_topology.h"
 #include "error.h"
@@ -193,6 +194,30 @@ TEST(Memory, CountsPerStructureAndPeak) {
   EXPECT_EQ(res.currentBytes(), 0u);
   EXPECT_EQ(res.peakBytes(), 1000 * sizeof(int) + 500 * sizeof(double));
   EXPECT_EQ(res.named("a"), res.named("a"));
+}
+
+// A statistics-only structure is counted apart: never in the algorithm's current or peak.
+TEST(Memory, StatisticsAreCountedApart) {
+  CountingResource res;
+  {
+    std::pmr::vector<int> a(1000, 0, res.named("a"));
+    std::pmr::vector<std::uint16_t> counts(300, 0, res.statistics("counts"));
+    EXPECT_EQ(res.currentBytes(), 1000 * sizeof(int));
+    EXPECT_EQ(res.statisticsCurrentBytes(), 300 * sizeof(std::uint16_t));
+    EXPECT_EQ(res.find("counts")->account(), Account::Statistics);
+    EXPECT_EQ(res.find("a")->account(), Account::Algorithm);
+  }
+  EXPECT_EQ(res.peakBytes(), 1000 * sizeof(int));
+  EXPECT_EQ(res.statisticsPeakBytes(), 300 * sizeof(std::uint16_t));
+  EXPECT_EQ(res.statisticsCurrentBytes(), 0u);
+  EXPECT_THROW(res.named("counts"), std::logic_error);  // one structure, one account
+
+  MemoryReport report;
+  report.entries = {{"a", Lifetime::Persistent, 40, 40},
+                    {"counts", Lifetime::PerFrame, 6, 6, Account::Statistics}};
+  EXPECT_EQ(report.currentBytes(), 40u);
+  EXPECT_EQ(report.persistentBytes(), 40u);
+  EXPECT_EQ(report.statisticsCurrentBytes(), 6u);
 }
 
 TEST(Options, UnknownAndUnusedOptionsAreErrors) {

@@ -31,7 +31,7 @@ class EmeRayFaceRecompute {
 
   EmeRayFaceRecompute(CountingResource& memory, Config config)
       : histogram_(config.histogram),
-        counts_(config.histogram ? memory.named("statsFaceCounts") : std::pmr::null_memory_resource()) {}
+        counts_(config.histogram ? memory.statistics("statsFaceCounts") : std::pmr::null_memory_resource()) {}
 
   void beginFrame(const FaceContext& ctx, std::size_t cellFaces) {
     ctx_ = ctx;
@@ -55,10 +55,13 @@ class EmeRayFaceRecompute {
       if (n) stats.addHistogram(n);
   }
 
-  std::uint64_t bytes() const { return capacityBytes(counts_); }
-  std::uint64_t framePeakBytes() const { return bytes(); }
+  // The algorithm holds no face store; the counters are statistics, reported apart.
+  std::uint64_t bytes() const { return 0; }
+  std::uint64_t framePeakBytes() const { return 0; }
+  std::uint64_t statisticsPeakBytes() const { return peakCountBytes_; }
   void addMemory(std::vector<MemoryEntry>& out) const {
-    if (histogram_) out.push_back({"statsFaceCounts", Lifetime::PerFrame, capacityBytes(counts_), peakCountBytes_});
+    if (histogram_)
+      out.push_back({"statsFaceCounts", Lifetime::PerFrame, capacityBytes(counts_), peakCountBytes_, Account::Statistics});
   }
 
  private:

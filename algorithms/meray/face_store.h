@@ -83,6 +83,7 @@ class MeRayFaceStore {
   std::uint64_t bytes() const { return capacityBytes(slots_) + faceBytes(); }
   // Nothing is freed during a frame, so the frame's peak is where it ends.
   std::uint64_t framePeakBytes() const { return bytes(); }
+  std::uint64_t statisticsPeakBytes() const { return 0; }
   void addMemory(std::vector<MemoryEntry>& out) const {
     out.push_back({"faceSlots", Lifetime::PerFrame, capacityBytes(slots_), peakSlotBytes_});
     out.push_back({"faceStore", Lifetime::PerFrame, faceBytes(), faceBytes()});

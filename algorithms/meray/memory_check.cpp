@@ -26,9 +26,13 @@ std::string memoryMismatch(const MemoryReport& report, const CountingResource& m
     if (!close(e->peakBytes, named->peakBytes(), tolerance))
       out += e->name + ": peak " + std::to_string(e->peakBytes) + " reported, " + std::to_string(named->peakBytes()) +
              " counted; ";
+    if (e->account != named->account()) out += e->name + ": reported in another account than allocated; ";
   }
   for (const MemoryEntry& e : report.entries)
     if (!memory.find(e.name) && (e.currentBytes || e.peakBytes)) out += e.name + ": reported but never allocated; ";
+  if (!close(report.statisticsPeakBytes, memory.statisticsPeakBytes(), tolerance))
+    out += "statistics peak " + std::to_string(report.statisticsPeakBytes) + " reported, " +
+           std::to_string(memory.statisticsPeakBytes()) + " counted; ";
   if (!close(report.peakTotalBytes, memory.peakBytes(), tolerance))
     out += "peak total " + std::to_string(report.peakTotalBytes) + " reported, " + std::to_string(memory.peakBytes()) +
            " counted; ";

@@ -8,7 +8,8 @@
 //   void beginFrame(const FaceContext&, std::size_t cellFaces)
 //   FaceParams<double> or const&  params(cellFace, acrossCellFace, tri, FrameStats&)
 //   void endFrame(FrameStats&)
-//   std::uint64_t bytes() const, framePeakBytes() const; void addMemory(vector<MemoryEntry>&)
+//   std::uint64_t bytes() const, framePeakBytes() const (the algorithm's, statistics excluded)
+//   std::uint64_t statisticsPeakBytes() const; void addMemory(vector<MemoryEntry>&)
 //
 // Per frame: project the vertices ("viewVertices", 24 B/vertex), build the per-pixel entry
 // lists (entry_lists.h), then for each pixel and each entry in depth order walk the cells: the
@@ -73,6 +74,7 @@ class RayCaster final : public Renderer {
     r.entries.push_back({"pixelEntries", Lifetime::PerFrame, capacityBytes(frame_->lists.entries), peakEntryBytes_});
     store_->addMemory(r.entries);
     r.peakTotalBytes = peakTotalBytes_;
+    r.statisticsPeakBytes = store_->statisticsPeakBytes();
     return r;
   }
 

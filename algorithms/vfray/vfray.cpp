@@ -22,13 +22,12 @@
 //     viewVertices    view-space (u, v, z) of every vertex    24 B [12 B] per vertex
 //     visibleFaces    front-facing boundary triangles with    16 B [8 B] per boundary triangle
 //                     their nearest-vertex depth, sorted
-//     pixelDepths     per pixel: depth range of the pieces    8 B per pixel
-//                     composited so far (float, rounded
-//                     outwards; the entry order check)
+//     pixelPieces     the pieces of the pixels entered more   48 B [40 B] per piece; empty on
+//                     than once (re-entry), kept only while   a convex mesh, no cost per pixel
+//                     they are sorted at the end of the frame
+//   statistics (counted apart, not the algorithm's memory)
 //     creationCounts  per face slot: times the face was       2 B per face slot (8 B/tet);
 //                     created this frame                      only for the paper's histogram
-//     pixelPieces     overflow store: the pieces of pixels    48 B [40 B] per piece, usually empty
-//                     whose pieces arrived out of depth order
 //   per visible face
 //     computedFaces   face planes (depth, scalar) + the cell  56 B [32 B] per face created,
 //                     across + owning slot; cleared (size 0)  capacity = the largest set
@@ -49,17 +48,12 @@
 // alpha, entry and exit depth) of the pixel.
 //
 // Depth order of pieces (non-convex meshes): a pixel may be entered through several visible
-// faces. Front-to-back "over" is associative, so pieces can be combined in any grouping as
-// long as their order is the depth order. Each pixel keeps the image value (the composite
-// so far) and the depth range [zFront, zBack] it covers. A new piece entirely behind
-// (zIn >= zBack) is composited behind, one entirely in front (zOut <= zFront) in front;
-// both are exact. A piece that falls inside the range (a gap between pieces already merged)
-// cannot be inserted into the merged value: the pixel is marked deferred and, at the end of
-// the frame, the visible faces overlapping the deferred pixels are cast again for those
-// pixels only, their pieces stored in pixelPieces, sorted by entry depth and composited.
-// So the image is exact in every case; the sort by nearest vertex depth only makes
-// deferral rare (with two pieces a pixel never defers; with three or more it defers only
-// when a middle piece arrives last).
+// faces. Its first piece is written to the image; a second one marks the pixel deferred (in
+// the image itself: the caller clears it, so no structure per pixel is needed). At the end of
+// the frame the visible faces overlapping the deferred pixels are cast again for those pixels
+// only, their pieces stored in pixelPieces, sorted by entry depth and composited. So the
+// image is exact in every case, and the cost (a second walk and 48 B per piece) is paid only
+// where a ray enters the mesh more than once.
 //
 // Deviations from the paper:
 //   - Degenerate rays (through vertices, along edges, in face planes) are not resolved by
@@ -69,8 +63,9 @@
 //     crosses, so no case analysis is needed and none is lost or counted twice.
 //   - A tet's exit is found from the signs of the pixel centre relative to the three edges
 //     from the apex (the entry face's edge signs are implied), not by intersecting faces.
-//   - The pieces of a pixel are composited in depth order as above; the paper composites in
-//     visible-face order, which is only right when visible faces do not overlap in depth.
+//   - The pieces of a re-entered pixel are composited in depth order as above; the paper
+//     composites in visible-face order, which is only right when visible faces do not overlap
+//     in depth.
 //   - The boundary triangle list is cached in prepare (found with the Use_Sets: a face is on
 //     the boundary when no other cell holds it); the paper does not say how it finds it.
 //   - A face slot is valid when the record it indexes names it back (sparse-set check), so
@@ -83,7 +78,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "../common/cell_topology.h"
 #include "../common/face_params.h"
@@ -97,6 +91,8 @@ namespace {
 using namespace vfray;
 
 constexpr std::uint32_t kBoundaryMark = kNoSlot - 1;  // prepare's temporary mark in faceSlots
+// Alpha of a pixel whose pieces are recomputed at the end of the frame (no piece gives it).
+constexpr float kDeferred = -1.0f;
 
 Rgba over(const Rgba& front, const Rgba& back) {
   const double t = 1.0 - front.a;
@@ -130,13 +126,11 @@ class VfRay final : public Renderer {
     explicit Frame(CountingResource& m)
         : viewVertices(m.named("viewVertices")),
           visibleFaces(m.named("visibleFaces")),
-          pixelDepths(m.named("pixelDepths")),
-          creationCounts(m.named("creationCounts")),
+          creationCounts(m.statistics("creationCounts")),
           pixelPieces(m.named("pixelPieces")),
           computedFaces(m.named("computedFaces")) {}
     TrackedVector<ViewPoint<Real>> viewVertices;
     TrackedVector<VisibleFace<Real>> visibleFaces;
-    TrackedVector<PixelSpan> pixelDepths;
     TrackedVector<std::uint16_t> creationCounts;
     TrackedVector<StoredPiece<Real>> pixelPieces;
     TrackedVector<ComputedFace<Real>> computedFaces;
@@ -144,7 +138,7 @@ class VfRay final : public Renderer {
 
   struct PassCounters {
     std::uint64_t entries = 0;  // (pixel, visible face) pairs walked
-    std::uint64_t rays = 0, prepended = 0, deferredPixels = 0;
+    std::uint64_t rays = 0, deferredPixels = 0;
     std::size_t maxComputedFaces = 0;
     int i0 = 0, i1 = -1, j0 = 0, j1 = -1;  // box of the deferred pixels
   };
@@ -267,31 +261,30 @@ void VfRay<Real>::castVisibleFace(Walker<Real>& walker, const VisibleFace<Real>&
   pass.maxComputedFaces = std::max(pass.maxComputedFaces, fr.computedFaces.v.size());
 }
 
+// The first piece of a pixel is its value. A pixel with a second piece (re-entry) is marked
+// deferred in the image itself and recomputed at the end of the frame, so no structure per
+// pixel is needed: the cleared image says which pixels have a piece. A piece that rounds to
+// zero in the float image changes nothing in any order, except that a pixel whose first
+// piece is such a one is deferred too (it would still look empty).
 template <class Real>
 void VfRay<Real>::composite(Image& image, int i, int j, const Piece<Real>& piece, PassCounters& pass) {
-  constexpr float inf = std::numeric_limits<float>::infinity();
-  PixelSpan& span = frame_->pixelDepths.v[std::size_t(j) * width_ + i];
   float* px = image.pixel(i, j);
-  const Rgba now{px[0], px[1], px[2], px[3]};
-  const double zIn = double(piece.zIn), zOut = double(piece.zOut);
-  if (span.zFront > span.zBack) {  // first piece
-    ++pass.rays;
-    image.set(i, j, piece.rgba);
-    span = {roundDown(zIn), roundUp(zOut)};
-  } else if (zIn >= double(span.zBack)) {  // behind everything so far
-    image.set(i, j, over(now, piece.rgba));
-    span.zBack = roundUp(zOut);
-  } else if (zOut <= double(span.zFront)) {  // in front of everything so far
-    ++pass.prepended;
-    image.set(i, j, over(piece.rgba, now));
-    span.zFront = roundDown(zIn);
-  } else if (span.zFront != -inf) {  // in a gap: recompute this pixel at the end
-    ++pass.deferredPixels;
-    span = {-inf, inf};
-    if (pass.i0 > pass.i1) pass.i0 = pass.i1 = i, pass.j0 = pass.j1 = j;
-    pass.i0 = std::min(pass.i0, i), pass.i1 = std::max(pass.i1, i);
-    pass.j0 = std::min(pass.j0, j), pass.j1 = std::max(pass.j1, j);
+  if (px[3] == kDeferred) return;
+  const Rgba& c = piece.rgba;
+  const bool visible = float(c.r) != 0 || float(c.g) != 0 || float(c.b) != 0 || float(c.a) != 0;
+  const bool empty = px[0] == 0 && px[1] == 0 && px[2] == 0 && px[3] == 0;
+  if (empty) ++pass.rays;
+  if (empty && visible) {
+    image.set(i, j, c);
+    return;
   }
+  if (!empty && !visible) return;
+  ++pass.deferredPixels;
+  px[0] = px[1] = px[2] = 0;
+  px[3] = kDeferred;
+  if (pass.i0 > pass.i1) pass.i0 = pass.i1 = i, pass.j0 = pass.j1 = j;
+  pass.i0 = std::min(pass.i0, i), pass.i1 = std::max(pass.i1, i);
+  pass.j0 = std::min(pass.j0, j), pass.j1 = std::max(pass.j1, j);
 }
 
 // Cast the visible faces again for the deferred pixels only, keep every piece, and
@@ -299,12 +292,10 @@ void VfRay<Real>::composite(Image& image, int i, int j, const Piece<Real>& piece
 template <class Real>
 void VfRay<Real>::resolveDeferred(Walker<Real>& walker, Image& image, WalkCounters& counters, PassCounters& pass) {
   Frame& fr = *frame_;
-  constexpr float inf = std::numeric_limits<float>::infinity();
   auto& pieces = fr.pixelPieces;
   pieces.v.clear();
   const PixelRange clip{pass.i0, pass.i1, pass.j0, pass.j1};
-  const auto& spans = fr.pixelDepths.v;
-  auto deferred = [&](int i, int j) { return spans[std::size_t(j) * width_ + i].zFront == -inf; };
+  auto deferred = [&](int i, int j) { return image.pixel(i, j)[3] == kDeferred; };
   auto keep = [&](int i, int j, const Piece<Real>& piece) {
     if (pieces.v.size() == pieces.v.capacity()) notePeakTotal(pieces.grow(pieces.v.size() + 1));
     pieces.v.push_back({std::uint32_t(std::size_t(j) * width_ + i), piece.zIn, piece.rgba});
@@ -331,13 +322,11 @@ void VfRay<Real>::render(const View& view, const Integrator& integrator, Image& 
   const Camera camera(view);
   width_ = view.imageWidth;
   height_ = view.imageHeight;
-  constexpr float inf = std::numeric_limits<float>::infinity();
   const std::size_t slots = ps.faceSlots.v.size();
 
   // Allocate the per-frame structures (kept between frames of the same size).
   fr.viewVertices.assignExact(mesh.points.size(), {});
   projectVertices<Real>(camera, mesh, fr.viewVertices.v);
-  fr.pixelDepths.assignExact(std::size_t(width_) * height_, {inf, -inf});
   fr.creationCounts.assignExact(slots, 0);
   if (fr.computedFaces.v.capacity() == 0) fr.computedFaces.grow(256);
   collectVisibleFaces();
@@ -367,9 +356,8 @@ void VfRay<Real>::render(const View& view, const Integrator& integrator, Image& 
   stats.extra["visibleFaces"] += visible;
   stats.extra["maxComputedFaces"] = std::max(stats.extra["maxComputedFaces"], double(pass.maxComputedFaces));
   stats.extra["pixelsPerVisibleFace"] += visible > 0 ? double(firstPassEntries) / visible : 0.0;
-  stats.extra["prependedPieces"] += double(pass.prepended);
-  stats.extra["outOfOrderPixels"] += double(pass.deferredPixels);
-  stats.extra["outOfOrderPieces"] += double(fr.pixelPieces.v.size());
+  stats.extra["deferredPixels"] += double(pass.deferredPixels);
+  stats.extra["deferredPieces"] += double(fr.pixelPieces.v.size());
   stats.nanPixels = image.nanPixels();
 }
 
@@ -382,8 +370,8 @@ std::uint64_t VfRay<Real>::heldBytes() const {
   }
   if (frame_) {
     const Frame& fr = *frame_;
-    sum += fr.viewVertices.bytes() + fr.visibleFaces.bytes() + fr.pixelDepths.bytes() + fr.creationCounts.bytes() +
-           fr.pixelPieces.bytes() + fr.computedFaces.bytes();
+    // creationCounts is statistics, counted apart (memory()).
+    sum += fr.viewVertices.bytes() + fr.visibleFaces.bytes() + fr.pixelPieces.bytes() + fr.computedFaces.bytes();
   }
   return sum;
 }
@@ -404,11 +392,12 @@ MemoryReport VfRay<Real>::memory() const {
   if (useNeighbours_) add("neighbours", Lifetime::Persistent, ps.neighbours);
   add("viewVertices", Lifetime::PerFrame, fr.viewVertices);
   add("visibleFaces", Lifetime::PerFrame, fr.visibleFaces);
-  add("pixelDepths", Lifetime::PerFrame, fr.pixelDepths);
-  add("creationCounts", Lifetime::PerFrame, fr.creationCounts);
   add("pixelPieces", Lifetime::PerFrame, fr.pixelPieces);
   add("computedFaces", Lifetime::PerVisibleFace, fr.computedFaces);
+  add("creationCounts", Lifetime::PerFrame, fr.creationCounts);
+  r.entries.back().account = Account::Statistics;
   r.peakTotalBytes = std::max(peakTotalBytes_, heldBytes());
+  r.statisticsPeakBytes = std::max(fr.creationCounts.peakBytes, fr.creationCounts.bytes());
   return r;
 }
 

@@ -28,24 +28,6 @@ struct ComputedFace {
   std::uint32_t owner;
 };
 
-// Depth range of the pieces already composited into a pixel, in float rounded outwards
-// (zFront down, zBack up): a piece judged behind or in front of the range by these bounds
-// really is, and a misjudged one (within a float ulp of the range) is only deferred, so the
-// image stays exact at 8 B per pixel. Empty: front > back (+inf, -inf). Deferred (an
-// out-of-order piece arrived, the pixel is recomputed at the end of the frame): (-inf, +inf).
-struct PixelSpan {
-  float zFront, zBack;
-};
-
-inline float roundDown(double z) {
-  const float f = float(z);
-  return double(f) > z ? std::nextafter(f, -INFINITY) : f;
-}
-inline float roundUp(double z) {
-  const float f = float(z);
-  return double(f) < z ? std::nextafter(f, INFINITY) : f;
-}
-
 // One entry's contribution to a pixel: the walk from a visible face to a boundary exit.
 template <class Real>
 struct Piece {

@@ -69,7 +69,7 @@ TEST(VfRay, HardScenesMatchReference) {
     const Agreement a = compareWithReference(*vf, memory, scene, IntegratorKind::Exact);
     std::printf("%-20s %10.2e %9llu %8llu %8llu %6.0f\n", scene.name.c_str(), a.maxAbsDiff,
                 (unsigned long long)a.stats.cellSteps, (unsigned long long)a.stats.degenerateEvents,
-                (unsigned long long)a.stats.facesCreated, a.stats.extra.at("outOfOrderPixels"));
+                (unsigned long long)a.stats.facesCreated, a.stats.extra.at("deferredPixels"));
     EXPECT_LE(a.maxAbsDiff, 1e-6) << scene.name;
     EXPECT_EQ(a.stats.unresolvedPixels, 0u) << scene.name;
     EXPECT_EQ(a.stats.nanPixels, 0u) << scene.name;
@@ -100,9 +100,8 @@ TEST(VfRay, OutOfOrderPiecesAreCompositedInDepthOrder) {
     CountingResource memory;
     auto vf = makeWith({precision});
     const Agreement a = compareWithReference(*vf, memory, scene, IntegratorKind::Exact);
-    EXPECT_GT(a.stats.extra.at("outOfOrderPixels"), 0) << precision;
-    EXPECT_GT(a.stats.extra.at("outOfOrderPieces"), a.stats.extra.at("outOfOrderPixels")) << precision;
-    EXPECT_GT(a.stats.extra.at("prependedPieces"), 0) << precision;
+    EXPECT_GT(a.stats.extra.at("deferredPixels"), 0) << precision;
+    EXPECT_GT(a.stats.extra.at("deferredPieces"), a.stats.extra.at("deferredPixels")) << precision;
     EXPECT_LE(a.maxAbsDiff, std::string(precision) == "precision=float" ? kFloatBound : 1e-6) << precision;
     EXPECT_EQ(a.stats.unresolvedPixels, 0u);
   }
@@ -240,8 +239,35 @@ TEST(VfRay, SeveralFramesOnOnePreparation) {
     EXPECT_EQ(stats.unresolvedPixels, 0u);
     EXPECT_EQ(stats.rays, refStats.rays);
     expectMemoryAgrees(*vf, memory, "frame");
-    EXPECT_EQ(vf->memory().find("pixelDepths")->currentBytes, std::uint64_t(size.first) * size.second * 8);
+    EXPECT_EQ(vf->memory().find("pixelDepths"), nullptr);
   }
+}
+
+// No structure per pixel: on a convex mesh (one piece per pixel) the frame's memory is the
+// same at every image size; where rays re-enter, only their pieces are paid for.
+TEST(VfRay, MemoryGrowsWithTheImageOnlyByReentry) {
+  const auto peakAt = [](const Mesh& mesh, int size, double& deferredPieces) {
+    const View view = fitView(mesh, {-0.3, -0.4, -1}, {0, 1, 0}, size, size);
+    CountingResource memory;
+    auto vf = makeWith({});
+    vf->prepare(mesh, memory);
+    Image image(size, size);
+    FrameStats stats;
+    vf->render(view, Integrator(IntegratorKind::Exact, TransferFunction::preset("default", 0, 1, 2)), image, stats);
+    deferredPieces = stats.extra.at("deferredPieces");
+    EXPECT_GE(vf->memory().find("pixelPieces")->currentBytes, std::uint64_t(deferredPieces) * 48);
+    return memory.peakBytes();
+  };
+  double pieces = 0;
+  const Mesh convex = makeShape("cube", 4, GridSplit::Tet5);
+  const std::uint64_t small = peakAt(convex, 16, pieces);
+  EXPECT_EQ(pieces, 0);
+  EXPECT_EQ(peakAt(convex, 128, pieces), small);
+  const Mesh tunnel = makeShape("tunnel", 6, GridSplit::Tet5);
+  const std::uint64_t tunnelSmall = peakAt(tunnel, 16, pieces);
+  const double piecesSmall = pieces;
+  EXPECT_GT(peakAt(tunnel, 64, pieces), tunnelSmall);
+  EXPECT_GT(pieces, piecesSmall);
 }
 
 TEST(VfRay, OptionsAreChecked) {

@@ -7,24 +7,19 @@ namespace umvr::zsweep {
 PixelLists::PixelLists(CountingResource& memory)
     : lists_(memory.named("pixelLists")),
       dirty_(memory.named("pixelLists")),
-      accum_(memory.named("pixelAccum")),
       pool_(memory.named("pixelLists")) {}
 
 void PixelLists::begin(std::size_t pixels) {
   if (lists_.size() != pixels) {
     // Free the old arrays before allocating the new ones, so that the peak is one frame's.
     lists_.clear();
-    accum_.clear();
     dirty_.clear();
     lists_.shrink_to_fit();
-    accum_.shrink_to_fit();
     dirty_.shrink_to_fit();
     lists_.resize(pixels);
-    accum_.resize(pixels);
     dirty_.reserve(pixels);
   } else {
     std::fill(lists_.begin(), lists_.end(), PixelList{});
-    std::fill(accum_.begin(), accum_.end(), Rgba{});
   }
   dirty_.clear();
   pool_.reset();
@@ -32,7 +27,7 @@ void PixelLists::begin(std::size_t pixels) {
   maxLength_ = 0;
 }
 
-bool PixelLists::flush(double zFlush, const Integrator& integrator, FrameStats& stats) {
+bool PixelLists::flush(double zFlush, const Integrator& integrator, float* rgba, FrameStats& stats) {
   if (dirty_.empty()) return false;
   std::size_t keep = 0;
   std::uint64_t segments = 0;
@@ -42,7 +37,7 @@ bool PixelLists::flush(double zFlush, const Integrator& integrator, FrameStats& 
     if (k + 16 < count) __builtin_prefetch(&lists_[dirty_[k + 16]]);
     if (k + 8 < count) {
       const std::uint32_t ahead = dirty_[k + 8];
-      __builtin_prefetch(&accum_[ahead]);
+      __builtin_prefetch(rgba + 4 * std::size_t(ahead));
       if (lists_[ahead].head != kNoUnit) __builtin_prefetch(&pool_[lists_[ahead].head]);
     }
     const std::uint32_t p = dirty_[k];
@@ -58,7 +53,8 @@ bool PixelLists::flush(double zFlush, const Integrator& integrator, FrameStats& 
       l.inside = std::int8_t(l.inside + first.kind);
       l.flags |= kHasFront;
     }
-    Rgba& px = accum_[p];
+    float* out = rgba + 4 * std::size_t(p);
+    Rgba px{out[0], out[1], out[2], out[3]};
     for (;;) {
       const Unit& f = pool_[front];
       const std::uint32_t n = f.next;
@@ -75,6 +71,7 @@ bool PixelLists::flush(double zFlush, const Integrator& integrator, FrameStats& 
       front = n;
     }
     l.head = front;
+    out[0] = float(px.r), out[1] = float(px.g), out[2] = float(px.b), out[3] = float(px.a);
     if (integrator.done(px)) {
       // Early ray termination: drop the pixel's units and ignore the ones still to come.
       for (std::uint32_t u = front; u != kNoUnit;) {

@@ -2,7 +2,8 @@
 // compositing that empties them. Each pixel keeps its units in depth order: the first is the
 // "front" once compositing has reached it (the start of the next segment), the others are
 // pending. A dirty list names the pixels with pending units, so that a flush touches only
-// them and never rescans the screen.
+// them and never rescans the screen. As in the paper, the segments are composited into the
+// frame buffer itself (the float image), with no colour store of its own per pixel.
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -28,8 +29,7 @@ inline constexpr std::uint8_t kHasFront = 1, kDirty = 2, kDone = 4;
 
 class PixelLists {
  public:
-  // Lists, dirty list and unit pool live on memory.named("pixelLists"); the colour
-  // accumulators on memory.named("pixelAccum").
+  // Lists, dirty list and unit pool live on memory.named("pixelLists").
   explicit PixelLists(CountingResource& memory);
 
   // Start a frame of `pixels` pixels (reallocating only when the size changes).
@@ -71,19 +71,18 @@ class PixelLists {
 
   // Composite, in every dirty pixel, the segments between consecutive units shallower than
   // zFlush, keeping the last of them as the pixel's front. A segment is empty space when the
-  // boundary count after its front unit is zero. Returns false when nothing was dirty.
-  bool flush(double zFlush, const Integrator& integrator, FrameStats& stats);
+  // boundary count after its front unit is zero. `rgba` is the frame buffer (pixel p at
+  // rgba + 4p, premultiplied, cleared). Returns false when nothing was dirty.
+  bool flush(double zFlush, const Integrator& integrator, float* rgba, FrameStats& stats);
 
   // Pixels that received at least one unit this frame.
   std::uint64_t touchedPixels() const;
-  const Rgba& color(std::size_t p) const { return accum_[p]; }
 
   std::uint64_t unitsInserted() const { return unitsInserted_; }
   std::uint32_t maxLength() const { return maxLength_; }
   // The most bytes the lists' units and headers needed at once this frame.
   std::uint64_t peakListBytes() const { return pool_.peakLiveUnits() * sizeof(Unit) + capacityBytes(lists_); }
   std::uint64_t listBytes() const { return capacityBytes(lists_) + capacityBytes(dirty_) + pool_.bytes(); }
-  std::uint64_t accumBytes() const { return capacityBytes(accum_); }
 
  private:
   static float roundUp(double d) {
@@ -93,7 +92,6 @@ class PixelLists {
 
   std::pmr::vector<PixelList> lists_;
   std::pmr::vector<std::uint32_t> dirty_;  // reserved to the pixel count: never reallocates
-  std::pmr::vector<Rgba> accum_;
   UnitPool pool_;
   std::uint64_t unitsInserted_ = 0;
   std::uint32_t maxLength_ = 0;

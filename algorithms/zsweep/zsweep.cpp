@@ -21,7 +21,8 @@
 //   pixelLists       per frame   16 B/pixel list header + 4 B/pixel dirty list + the unit
 //                                pool: 24 B per unit + 4 B free-stack slot, in chunks of
 //                                16384 units; consumed units are recycled
-//   pixelAccum       per frame   32 B/pixel: double premultiplied RGBA being composited
+//   (the segments are composited into the frame buffer, the image, as in the paper: no
+//   colour store per pixel of its own)
 //
 // Deviations from the paper (README.md explains each):
 //  - Coverage is decided by the suite's exact, symbolically perturbed predicate
@@ -126,6 +127,7 @@ void ZSweepRenderer::render(const View& view, const Integrator& integrator, Imag
   sortVertices();
   fr.faceProjected.assign(faces_->faces().size(), 0);
   fr.pixels.begin(std::size_t(width) * std::size_t(height));
+  float* rgba = width > 0 && height > 0 ? image.pixel(0, 0) : nullptr;
 
   const auto& order = fr.sweepOrder;
   std::uint64_t flushes = 0;
@@ -137,7 +139,7 @@ void ZSweepRenderer::render(const View& view, const Integrator& integrator, Imag
     if (flush_ == ZSweepFlush::Target) flushNow = key.z > targetZ;
     else if (flush_ == ZSweepFlush::EveryVertex) flushNow = key.z > lastFlushZ;
     if (flushNow) {
-      if (fr.pixels.flush(key.z, integrator, stats)) ++flushes;
+      if (fr.pixels.flush(key.z, integrator, rgba, stats)) ++flushes;
       lastFlushZ = key.z;
       if (flush_ == ZSweepFlush::Target) targetZ = farthestNeighbourDepth(key.vertex);
     }
@@ -147,10 +149,8 @@ void ZSweepRenderer::render(const View& view, const Integrator& integrator, Imag
       projectFace(*f, width, height, stats);
     }
   }
-  if (fr.pixels.flush(INFINITY, integrator, stats)) ++flushes;
+  if (fr.pixels.flush(INFINITY, integrator, rgba, stats)) ++flushes;
 
-  for (int j = 0; j < height; ++j)
-    for (int i = 0; i < width; ++i) image.set(i, j, fr.pixels.color(std::size_t(j) * width + i));
   stats.rays += fr.pixels.touchedPixels();
   stats.nanPixels = image.nanPixels();
   stats.extra["unitsInserted"] += double(fr.pixels.unitsInserted());
@@ -160,7 +160,7 @@ void ZSweepRenderer::render(const View& view, const Integrator& integrator, Imag
       std::max(stats.extra["peakPixelListBytes"], double(fr.pixels.peakListBytes()));
 
   const std::uint64_t frameBytes = capacityBytes(fr.viewVertices) + capacityBytes(fr.sweepOrder) +
-                                   capacityBytes(fr.faceProjected) + fr.pixels.listBytes() + fr.pixels.accumBytes();
+                                   capacityBytes(fr.faceProjected) + fr.pixels.listBytes();
   peakTotalBytes_ = std::max(peakTotalBytes_, faces_->faceBytes() + faces_->useSetBytes() + frameBytes);
 }
 
@@ -179,7 +179,6 @@ MemoryReport ZSweepRenderer::memory() const {
   add("sweepOrder", Lifetime::PerFrame, capacityBytes(fr.sweepOrder));
   add("faceProjected", Lifetime::PerFrame, capacityBytes(fr.faceProjected));
   add("pixelLists", Lifetime::PerFrame, fr.pixels.listBytes());
-  add("pixelAccum", Lifetime::PerFrame, fr.pixels.accumBytes());
   r.peakTotalBytes = peakTotalBytes_;
   return r;
 }

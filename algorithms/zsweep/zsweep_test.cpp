@@ -85,7 +85,8 @@ TEST(ZSweep, MemoryReportMatchesCountingResource) {
       zsweep.render(v, integrator, small, stats);
       zsweep.render(scene->view, integrator, image, stats);
       const MemoryReport report = zsweep.memory();
-      ASSERT_GE(report.entries.size(), 8u);
+      ASSERT_GE(report.entries.size(), 7u);
+      EXPECT_EQ(report.find("pixelAccum"), nullptr);  // segments go into the image, as in the paper
       std::uint64_t sum = 0;
       for (const MemoryEntry& e : report.entries) {
         SCOPED_TRACE(e.name);
@@ -111,7 +112,8 @@ TEST(ZSweep, RejectsUnknownOptions) {
 }
 
 // The compositing schedule changes how long the lists grow and how often they are flushed,
-// never the image.
+// and the image only by the float rounding of the frame buffer between flushes (as in the
+// paper, segments are composited into the image itself).
 TEST(ZSweep, ImageDoesNotDependOnFlushPolicy) {
   Mesh mesh = makeShape("tunnel", 10, GridSplit::Tet6);
   View view = fitView(mesh, {-0.3, -0.5, -0.8}, {0, 1, 0}, 48, 40);
@@ -128,8 +130,8 @@ TEST(ZSweep, ImageDoesNotDependOnFlushPolicy) {
     images[k] = Image(view.imageWidth, view.imageHeight);
     r->render(view, integrator, images[k], stats[k]);
   }
-  EXPECT_EQ(maxAbsDifference(images[0], images[1]), 0.0);
-  EXPECT_EQ(maxAbsDifference(images[0], images[2]), 0.0);
+  EXPECT_LE(maxAbsDifference(images[0], images[1]), 1e-6);
+  EXPECT_LE(maxAbsDifference(images[0], images[2]), 1e-6);
   EXPECT_GT(images[0].data()[std::size_t(20 * 48 + 24) * 4 + 3], 0.0f);  // the mesh is in view
   // The schedules really differ: per-vertex flushing flushes most, "end" once, and holding
   // everything to the end makes the longest lists.
