@@ -1,6 +1,6 @@
 # umvr_harness: scene building and result writing shared by umvr and umvr-bench.
 add_library(umvr_harness STATIC scene.cpp timed_frame.cpp footprint.cpp json_report.cpp commands.cpp run_args.cpp perf_counters.cpp
-  child_process.cpp cachegrind.cpp matrix_config.cpp)
+  child_process.cpp cachegrind.cpp matrix_config.cpp matrix_eta.cpp)
 add_dependencies(umvr_harness umvr_version)
 target_include_directories(umvr_harness PUBLIC ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(umvr_harness PUBLIC umvr_algorithms nlohmann_json::nlohmann_json CLI11::CLI11)

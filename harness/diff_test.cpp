@@ -325,5 +325,39 @@ TEST(ScriptsOnResults, ReadmeTablesRewriteOnlyTheMeasuredSection) {
   EXPECT_NE(readme.find(heap), std::string::npos) << heap << "\n" << readme;
 }
 
+// The tables show the paper's printed value beside ours in every cell, list the paper's rows
+// that were not run, and the cache table gives the paper's own sentence.
+TEST(ScriptsOnResults, TablesShowThePaperBesideOurs) {
+  if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  if (!fs::exists(umvrBinary())) GTEST_SKIP() << "umvr not built at " << umvrBinary();
+  const fs::path dir = fs::temp_directory_path() / ("umvr-paper-tables-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "smoke.json") << R"({"name": "smoke", "algorithms": ["vfray", "meray"], "datasets": [{"name":
+      "blunt", "mesh": "builtin:cube-4-tet5"}], "sizes": [16], "repeat": 1, "timeLimitSeconds": 120})";
+  const Result m = runShell(umvrBinary().string() + " matrix " + (dir / "smoke.json").string() + " --raw-dir " +
+                            (dir / "raw").string() + " --manifest " + (dir / "none.json").string());
+  ASSERT_EQ(m.status, 0) << m.output;
+  const Result r = runShell("/usr/bin/python3 " + (sourceDir() / "harness/tables/make_tables.py").string() + " --raw " +
+                            (dir / "raw" / "smoke").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto read = [&](const char* name) {
+    std::ifstream f(dir / "out" / name);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+  };
+  const std::string table2 = read("table2.md"), table3 = read("table3.md"), cache = read("cache.md");
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  // results/paper/table2_memory.csv: blunt 512x512 VF-Ray 14 MB, ME-Ray 404 %.
+  EXPECT_NE(table2.find("| blunt | 512x512 | not run (paper: 14) | not run (paper: 404%) |"), std::string::npos)
+      << table2;
+  EXPECT_NE(table2.find("| delta | 8192x8192 |"), std::string::npos) << table2;
+  EXPECT_NE(table3.find("| blunt | 512x512 | not run (paper: 1.9) | not run (paper: 139%) |"), std::string::npos)
+      << table3;
+  EXPECT_NE(table2.find("| blunt | 16x16 | "), std::string::npos) << table2;
+  EXPECT_NE(cache.find("near 0%"), std::string::npos) << cache;
+}
+
 }  // namespace
 }  // namespace umvr

@@ -17,6 +17,7 @@
 #include "commands.h"
 #include "json_report.h"
 #include "matrix_config.h"
+#include "matrix_eta.h"
 
 namespace umvr {
 namespace {
@@ -186,12 +187,15 @@ int runMatrix(const MatrixArgs& a) {
   const auto t0 = Clock::now();
   std::size_t finished = 0, failed = 0;
   std::map<std::size_t, std::uint64_t> baselines;  // dataset index -> load-only peak RSS
+  MatrixEta eta;  // prices the cells left from the ones done, by size
   auto progress = [&](const std::string& what) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-    std::string eta = "?";
-    if (finished > 0) eta = duration(elapsed / double(finished) * double(todo.size() - finished));
+    std::vector<EtaCell> left;
+    for (std::size_t k = finished; k < todo.size(); ++k) left.push_back(etaCellOf(*todo[k]));
+    const double leftSeconds = eta.remainingSeconds(left);
+    const std::string etaText = leftSeconds < 0 ? "?" : duration(leftSeconds);
     std::string line = "[" + std::to_string(finished) + "/" + std::to_string(todo.size()) + "] " + what +
-                       "  elapsed " + duration(elapsed) + "  ETA " + eta;
+                       "  elapsed " + duration(elapsed) + "  ETA " + etaText;
     if (tty) std::cerr << "\r" << line << "\x1b[K" << std::flush;
     else std::cerr << line << "\n";
   };
@@ -227,6 +231,7 @@ int runMatrix(const MatrixArgs& a) {
       baselines[cell->dataset] = rss;
     }
     progress(cell->key);
+    const auto cellStart = Clock::now();
     Outcome o = runMeasured(c, cell->run, cell->resultPath, cellJson(c, *cell), cell->run.counters != "cachegrind");
     const std::uint64_t base = baselines[cell->dataset];
     json& rss = o.result["rss"];
@@ -240,6 +245,7 @@ int runMatrix(const MatrixArgs& a) {
     }
     if (cell->run.counters == "cachegrind") rss["note"] = "includes valgrind's own memory; not for memory tables";
     writeFileAtomic(cell->resultPath, o.result.dump(2) + "\n");
+    eta.done(etaCellOf(*cell), std::chrono::duration<double>(Clock::now() - cellStart).count());
     ++finished;
     if (!o.ok) {
       ++failed;

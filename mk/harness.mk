@@ -4,9 +4,12 @@
 #   make reproduce-tables MEDIUM=1 512^2 to 2048^2 on Blunt, SPX and Post (harness/medium.json): ~30 min
 #   make bench                     umvr-bench (Google Benchmark) on datasets/data or built-in meshes
 # A rerun skips the cells already in results/raw/<config>/ (FORCE=1 reruns them).
+# QUICK=1 and MEDIUM=1 write their tables apart (results/quick/, results/medium/) and leave
+# the algorithm READMEs alone, so that trying them never overwrites the full tables.
 MATRIX_NAME   = $(if $(QUICK),quick,$(if $(MEDIUM),medium,paper))
 MATRIX_CONFIG = harness/$(MATRIX_NAME).json
 MATRIX_FLAGS  = $(if $(FORCE),--force,)
+TABLES_DIR    = $(if $(filter paper,$(MATRIX_NAME)),results,results/$(MATRIX_NAME))
 
 .PHONY: reproduce-tables bench
 
@@ -14,8 +17,8 @@ reproduce-tables: $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS) --target umvr | grep -v -e '^\[' -e '^gmake' || true
 	@test -f datasets/data/index.json || echo "reproduce-tables: datasets/data is empty; run 'make datasets' first (cells without data are recorded as skipped)"
 	$(UMVR) matrix $(MATRIX_CONFIG) $(MATRIX_FLAGS)
-	$(PY) harness/tables/make_tables.py --raw results/raw/$(MATRIX_NAME) --out results
-	$(PY) harness/tables/readme_tables.py --raw results/raw/$(MATRIX_NAME)
+	$(PY) harness/tables/make_tables.py --raw results/raw/$(MATRIX_NAME) --out $(TABLES_DIR)
+	$(if $(filter paper,$(MATRIX_NAME)),$(PY) harness/tables/readme_tables.py --raw results/raw/$(MATRIX_NAME),@echo "algorithm READMEs left as they are (the full matrix writes them)")
 
 bench: $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS) --target umvr-bench | grep -v -e '^\[' -e '^gmake' || true

@@ -2,9 +2,8 @@
 """The paper's ratios against ours: memory and time of each algorithm as a percentage of
 VF-Ray's (the layout of the paper's Tables 2 and 3), per dataset and resolution. Ours come
 from the measured runs under results/raw/ (peak heap, image excluded; median render
-seconds; single thread); the paper's from harness/paper.json, key "paperNumbers":
-  {"memory": {DATASET: {"512": {"bunyk": 250.0, ...}, ...}}, "time": {...}}
-(percent of VF-Ray; "vfray" itself may be given in MB / seconds and is then ignored here).
+seconds; single thread); the paper's from its printed Tables 2 and 3 in results/paper/
+(read by harness/tables/paper_io.py; percent of VF-Ray).
 Solid lines: ours; dashed: the paper's. Output: plots/out/paper-ratios.png/.svg.
 """
 import statistics
@@ -13,28 +12,9 @@ from collections import defaultdict
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from plot_common import (COLOURS, DISPLAY, SOURCE_DIR, algo_key, fail, load_json, load_raw_runs,  # noqa: E402
-                         parse_args, pyplot, save)
-
-
-def paper_numbers(path):
-    """The "paperNumbers" object of `path`, or, when `path` has none, the whole of
-    harness/paper_numbers.json beside it."""
-    j = load_json(path, "the paper's experiment, written by the harness")
-    p = j.get("paperNumbers") if isinstance(j, dict) else None
-    side = Path(path).with_name("paper_numbers.json")
-    if p is None and side.is_file():
-        p = load_json(side, "the paper's Tables 2 and 3")
-        path = side
-    if p is None:
-        # The printed tables were not available to us: draw our ratios alone, and say so in
-        # every panel's title, rather than no figure at all.
-        print(f"plot_paper_ratios: no paper numbers ({path} key \"paperNumbers\" or {side}); drawing ours only",
-              file=sys.stderr)
-        return {}
-    if not isinstance(p, dict) or not any(k in p for k in ("memory", "time")):
-        fail(f"malformed input: {path}: \"paperNumbers\" has no \"memory\"/\"time\" tables")
-    return p
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "harness" / "tables"))
+from paper_io import PAPER_DIR, PAPER_NAME, load_paper  # noqa: E402
+from plot_common import COLOURS, DISPLAY, algo_key, fail, load_raw_runs, parse_args, pyplot, save  # noqa: E402
 
 
 def ours(runs):
@@ -63,10 +43,10 @@ def matplotlib_ticker():
 
 
 def main():
-    args = parse_args(__doc__, lambda ap: ap.add_argument("--paper", default=str(SOURCE_DIR / "harness" / "paper.json"),
-                                                          help="file with the paper's numbers (default harness/paper.json)"))
+    args = parse_args(__doc__, lambda ap: ap.add_argument("--paper", default=str(PAPER_DIR),
+                                                          help="folder of the paper's tables (default results/paper/)"))
     runs = load_raw_runs(args.results)
-    paper = paper_numbers(args.paper)
+    paper = load_paper(args.paper)
     mine = ours(runs)
     if not mine:
         fail("missing input: no dataset/resolution under results/raw has both VF-Ray and another algorithm")
@@ -79,7 +59,7 @@ def main():
             for algo, pts in sorted(mine.get((measure, ds), {}).items(), key=lambda kv: algo_key(kv[0])):
                 xs = sorted(pts)
                 ax.plot(xs, [pts[x] for x in xs], "o-", color=COLOURS.get(algo), label=f"{DISPLAY.get(algo, algo)} (ours)")
-            table = (paper.get(measure) or {}).get(ds) or {}
+            table = (paper.get(measure) or {}).get(PAPER_NAME.get(ds, ds)) or {}
             per_algo = defaultdict(dict)
             for res, vals in table.items():
                 for algo, v in (vals or {}).items():

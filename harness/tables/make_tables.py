@@ -2,9 +2,9 @@
 """Turn results/raw/<config>/ into results/table2.md, table3.md, cache.md and CLAIMS.md.
 
 Reads only the raw result files written by `umvr matrix` (no number is typed by hand) and
-fails loudly on a missing or malformed file. The paper's printed values for Tables 2 and 3
-are shown only when harness/tables/paper_values.json supplies them with a citation; it is not
-in the repository, so the paper columns say so.
+fails loudly on a missing or malformed file. The paper's printed values for Tables 2 and 3 (and
+its cache sentence) come from results/paper/ (paper_io.py) and are shown beside ours in every
+cell.
 """
 import argparse
 import math
@@ -12,10 +12,9 @@ import os
 import json
 from pathlib import Path
 
-from results_io import (ALGORITHMS, DISPLAY, context_line, datasets_of, fail, index, load, load_paper_values, mb,
-                        pixels, sizes_of)
-
-NO_PAPER = "n/a (paper values not available here)"
+from paper_io import PAPER_MACHINE, PAPER_NAME, load_paper, paper_ratio
+from results_io import ALGORITHMS, DATASET_ORDER, DISPLAY, context_line, datasets_of, fail, index, load, mb, pixels, \
+    sizes_of
 
 
 def header(title, raw_dir, runs):
@@ -58,36 +57,53 @@ def render_cpu_median(j):
     return j["renderCpuSeconds"]["median"] if "renderCpuSeconds" in j else None
 
 
-def ratio_table(runs, value_fn, unit_name, unit_fmt, paper_key, paper):
-    """Rows dataset x size; VF-Ray in absolute units, the others as % of VF-Ray."""
+def ratio_table(runs, value_fn, unit_name, unit_fmt, measure, paper):
+    """Rows dataset x size (ours and the paper's); VF-Ray in absolute units, the others as % of
+    VF-Ray, each cell "ours (paper: the paper's)" when the paper has the row."""
     idx = index(runs)
     algos = [a for a in ALGORITHMS if any(k[0] == a for k in idx)]
     others = [a for a in algos if a != "vfray"]
-    cols = ["Dataset", "Image", f"VF-Ray ({unit_name})"] + [f"{DISPLAY[a]} (% of VF-Ray)" for a in others] + \
-        ["Paper"]
+    table = (paper or {}).get(measure) or {} if measure else {}
+    cols = ["Dataset", "Image", f"VF-Ray ({unit_name})"] + [f"{DISPLAY[a]} (% of VF-Ray)" for a in others]
     out = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
-    for d in datasets_of(runs):
-        for s in sizes_of(runs):
-            base = idx.get(("vfray", d, s))
-            if not any(k[1] == d and k[2] == s for k in idx):
+    ours = datasets_of(runs)
+    named = {PAPER_NAME.get(d, d) for d in ours}
+    datasets = ours + sorted((d for d in table if d not in named),
+                             key=lambda d: (DATASET_ORDER.index(d) if d in DATASET_ORDER else 99, d))
+    for d in datasets:
+        ptable = table.get(PAPER_NAME.get(d, d), {})
+        sizes = sorted(set(sizes_of(runs)) | set(ptable), key=pixels)
+        for s in sizes:
+            ran = any(k[1] == d and k[2] == s for k in idx)
+            pcell = ptable.get(s)
+            if not ran and not pcell:
                 continue
-            row = [d, s, cell_text(base, value_fn, unit_fmt)]
+
+            def beside(text, key, fmt):
+                if not pcell or key not in pcell:
+                    return text
+                return f"{text} (paper: {fmt(pcell[key])})"
+
+            base = idx.get(("vfray", d, s))
+            row = [d, s, beside(cell_text(base, value_fn, unit_fmt) if ran else "not run", "vfray", lambda v: f"{v:g}")]
             bv = value_fn(base["json"]) if base and base["status"] == "ok" else None
             for a in others:
                 r = idx.get((a, d, s))
-                if r is None or r["status"] != "ok":
-                    row.append(cell_text(r, value_fn, unit_fmt))
+                if not ran:
+                    text = "not run"
+                elif r is None or r["status"] != "ok":
+                    text = cell_text(r, value_fn, unit_fmt)
                 elif not bv:
                     v = value_fn(r["json"])
-                    row.append("—" if v is None else f"{unit_fmt(v)} {unit_name} (no VF-Ray value)")
+                    text = "—" if v is None else f"{unit_fmt(v)} {unit_name} (no VF-Ray value)"
                 else:
                     v = value_fn(r["json"])
-                    row.append("—" if v is None else f"{100.0 * v / bv:.0f}%")
-            pv = None
-            if paper:
-                pv = paper.get(paper_key, {}).get(d, {}).get(s)
-            row.append(str(pv) if pv is not None else NO_PAPER)
+                    text = "—" if v is None else f"{100.0 * v / bv:.0f}%"
+                row.append(beside(text, a, lambda v: f"{v:g}%"))
             out.append("| " + " | ".join(row) + " |")
+    if table:
+        out += ["", f"The values marked *paper* are its printed Table {'2' if measure == 'memory' else '3'} "
+                "(`results/paper/`), measured on " + PAPER_MACHINE + "; rows marked *not run* are the paper's only."]
     return out
 
 
@@ -112,11 +128,11 @@ def table2(runs, raw_dir, paper):
           "- the same minus the image buffer (float RGBA, 16 B per pixel).", "",
           "RSS differences are accurate to a few MB (a small process's ru_maxrss on this machine is ~7 MB above "
           "its steady RSS because of shared-library start-up), so small heaps read as 0% there.", ""]
-    L += ["## Peak heap", ""] + ratio_table(runs, heap_bytes, "MB", lambda v: f"{mb(v):.2f}", "table2_heap", paper)
+    L += ["## Peak heap", ""] + ratio_table(runs, heap_bytes, "MB", lambda v: f"{mb(v):.2f}", "memory", paper)
     L += ["", "## Peak RSS above the load-only baseline", ""] + \
-        ratio_table(runs, rss_above, "MB", lambda v: f"{mb(v):.1f}", "table2_rss", paper)
+        ratio_table(runs, rss_above, "MB", lambda v: f"{mb(v):.1f}", "memory", paper)
     L += ["", "## Peak RSS above the baseline, image buffer excluded", ""] + \
-        ratio_table(runs, rss_above_minus_image, "MB", lambda v: f"{mb(v):.1f}", "table2_rss", paper)
+        ratio_table(runs, rss_above_minus_image, "MB", lambda v: f"{mb(v):.1f}", "memory", paper)
     idx = index(runs)
     L += ["", "## Image buffer", "", "| Image | Bytes (MB) |", "|---|---|"]
     seen = {}
@@ -135,11 +151,11 @@ def table3(runs, raw_dir, paper):
     L += ["The wall clock counts the time other processes held the cores; on a shared machine the process CPU "
           "time of the render (all its threads) is the steadier figure, so both are given.", ""]
     L += ["## Render, wall clock (median)", ""] + ratio_table(runs, render_median, "s", lambda v: f"{v:.3f}",
-                                                             "table3", paper)
+                                                             "time", paper)
     L += ["", "## Render, process CPU time (median)", ""] + ratio_table(runs, render_cpu_median, "s",
-                                                                        lambda v: f"{v:.3f}", "table3", paper)
+                                                                        lambda v: f"{v:.3f}", "time", paper)
     L += ["", "## Prepare", ""] + ratio_table(runs, lambda j: j["prepareSeconds"], "s", lambda v: f"{v:.3f}",
-                                              "table3_prepare", None)
+                                              None, None)
     return L + failures(runs)
 
 
@@ -167,9 +183,14 @@ def pct(v):
     return "—" if v is None else f"{100.0 * v:.3f}%"
 
 
-def cache(runs, raw_dir):
-    L = header("Cache miss ratios", raw_dir, runs)
+def cache(runs, raw_dir, paper):
     real = any(r["status"] == "ok" and not r["cachegrind"] and r["json"]["counters_available"] for r in runs)
+    L = header("Cache miss ratios" + ("" if real else " (simulated)"), raw_dir, runs)
+    said = (paper or {}).get("cache", {})
+    if said:
+        L += ["The paper measured no table of cache misses; its own sentence, per algorithm (`results/paper/cache.csv`), "
+              "on " + PAPER_MACHINE + ":", ""]
+        L += [f"- {DISPLAY.get(a, a)}: \"{t}\"" for a, t in said.items()] + [""]
     if not real:
         L += ["This machine has no hardware counters (`perf_event_open` fails; the raw results say "
               "`counters_available: false` and carry no counter numbers). The ratios below are **simulated** by "
@@ -179,11 +200,12 @@ def cache(runs, raw_dir):
     if not rows:
         L += ["No cache measurements in these results (no counters and no cachegrind cells)."]
         return L
-    L += ["| Algorithm | Dataset | Image | Source | Data reads | L1D read miss ratio | LL read miss ratio |",
-          "|---|---|---|---|---|---|---|"]
+    L += ["| Algorithm | Dataset | Image | Source | Data reads | L1D read miss ratio | LL read miss ratio | Paper |",
+          "|---|---|---|---|---|---|---|---|"]
     order = {a: i for i, a in enumerate(ALGORITHMS)}
     for a, d, s, src, l1, ll, reads in sorted(rows, key=lambda t: (t[1], pixels(t[2]), order.get(t[0], 9))):
-        L.append(f"| {DISPLAY.get(a, a)} | {d} | {s} | {src} | {reads} | {pct(l1)} | {pct(ll)} |")
+        L.append(f"| {DISPLAY.get(a, a)} | {d} | {s} | {src} | {reads} | {pct(l1)} | {pct(ll)} | "
+                 f"{said.get(a, '—')} |")
     return L + failures([r for r in runs if r["cachegrind"]])
 
 
@@ -198,12 +220,30 @@ def linear_fit(xs, ys):
     return slope, my - slope * mx, r2
 
 
-def claims(runs, raw_dir):
+def magnitude(p, paper, measure, a):
+    """Ours against the paper's printed ratio, cell by cell: the listing and a summary line."""
+    both = [(d, s, x, paper_ratio(paper, measure, d, s, a)) for d, s, x in p]
+    both = [t for t in both if t[3]]
+    if not both:
+        return "The paper has none of these cells.", None
+    factors = sorted(x / y for _, _, x, y in both)
+    median = factors[len(factors) // 2] if len(factors) % 2 else 0.5 * (factors[len(factors) // 2 - 1] +
+                                                                         factors[len(factors) // 2])
+    cells = ", ".join(f"{d} {s}: {x:.2f} vs {y:.2f}" for d, s, x, y in sorted(both, key=lambda t: (t[0], pixels(t[1]))))
+    return (f"Ours vs the paper's ratio, cell by cell: {cells}. Ours are {median:.2f}× the paper's (median of "
+            f"{len(both)} cells, {factors[0]:.2f}–{factors[-1]:.2f}×)."), median
+
+
+def claims(runs, raw_dir, paper):
     idx = index(runs)
     L = header("The paper's claims, checked", raw_dir, runs)
-    L += ["Each claim of Ribeiro et al. 2007 (as listed for this suite), our numbers from the raw results, and a "
-          "verdict: **holds**, **does not hold**, or **not measurable here** (and why). The paper's own numbers "
-          "are not available here, so only the direction and our magnitudes are checked.", ""]
+    L += ["Each claim of Ribeiro et al. 2007 (as listed for this suite), our numbers from the raw results, the "
+          "paper's own ratio for the same cells (its Tables 2 and 3, `results/paper/`), and a verdict: **holds**, "
+          "**does not hold**, or **not measurable here** (and why). The verdict is on our ratios; the line "
+          "after it says by how much they differ from the paper's.", "",
+          f"Where they differ, the machines differ: the paper's is {PAPER_MACHINE}; ours is in the header. The "
+          "memory ratios also depend on what is counted: here the peak heap counts only each paper's structures "
+          "(statistics apart, see `results/README.md`); the paper does not say how it measured.", ""]
 
     def pairs(a, fn):
         out = []
@@ -252,7 +292,7 @@ def claims(runs, raw_dir):
             v = range_verdict(p, lo, hi, lambda x: x > 1)
             if a == "zsweep" and not any(pixels(s) >= 2048 * 2048 for _, s, _ in p):
                 v += "; the 8–9× at high resolutions is not measurable here (no size ≥ 2048² was run)"
-            L += [f"Verdict: **{v}**.", ""]
+            L += [f"Verdict: **{v}**.", "", magnitude(p, paper, "memory", a)[0], ""]
     for label, fn in [("peak heap", heap_bytes), ("peak RSS above baseline", rss_above_minus_image)]:
         n += 1
         p = pairs("emeray", fn)
@@ -272,7 +312,7 @@ def claims(runs, raw_dir):
             parts.append("above 1024²: " + ("holds" if all(x > 1 for x in large) else "does not hold"))
         else:
             parts.append("above 1024²: not measurable here (no size above 1024² was run)")
-        L += [f"Verdict: **{'; '.join(parts)}**.", ""]
+        L += [f"Verdict: **{'; '.join(parts)}**.", "", magnitude(p, paper, "memory", "emeray")[0], ""]
 
     n += 1
     L += [f"## {n}. Memory grows linearly with the image size", "",
@@ -311,7 +351,7 @@ def claims(runs, raw_dir):
             L += ["Verdict: **not measurable here**: no (dataset, size) with successful runs of both.", ""]
             continue
         L += [f"Ours: {DISPLAY[a]} time / VF-Ray time = {listing(p)}.", "",
-              f"Verdict: **{range_verdict(p, lo, hi, direction)}**.", ""]
+              f"Verdict: **{range_verdict(p, lo, hi, direction)}**.", "", magnitude(p, paper, "time", a)[0], ""]
 
     n += 1
     L += [f"## {n}. VF-Ray, ME-Ray and EME-Ray give identical images; Bunyk has wrong pixels", "",
@@ -370,13 +410,13 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--raw", required=True, help="results/raw/<config>")
     ap.add_argument("--out", default="results")
-    ap.add_argument("--paper", default=os.path.join(os.path.dirname(__file__), "paper_values.json"))
+    ap.add_argument("--paper", default=None, help="the paper's numbers (default results/paper/)")
     args = ap.parse_args()
     runs, _ = load(args.raw)
-    paper = load_paper_values(args.paper)
+    paper = load_paper(args.paper) if args.paper else load_paper()
     os.makedirs(args.out, exist_ok=True)
     for name, lines in [("table2.md", table2(runs, args.raw, paper)), ("table3.md", table3(runs, args.raw, paper)),
-                        ("cache.md", cache(runs, args.raw)), ("CLAIMS.md", claims(runs, args.raw))]:
+                        ("cache.md", cache(runs, args.raw, paper)), ("CLAIMS.md", claims(runs, args.raw, paper))]:
         path = os.path.join(args.out, name)
         tmp = path + ".tmp"
         with open(tmp, "w") as f:

@@ -111,11 +111,3 @@ def context_line(runs):
             return (f"git {', '.join(git_shas(runs))}, {c.get('compiler')}, flags `{c.get('flags')}`, "
                     f"CPU {c.get('cpu')} ({c.get('hardwareThreads')} hardware threads), host {c.get('host')}")
     return "no successful run"
-
-
-def load_paper_values(path):
-    """The paper's printed Table 2/3 values, when someone has entered them with a citation."""
-    if not path or not os.path.exists(path):
-        return None
-    with open(path) as f:
-        return json.load(f)
