@@ -16,8 +16,16 @@ option(UMVR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(UMVR_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(UMVR_BENCH "Build umvr-bench (Google Benchmark)" ON)
 option(UMVR_GEN "Build umvr-gen (links TetGen, AGPL)" ON)
+# The benchmark build (make build-native, its own build directory): code generated for this
+# machine's CPU (FMA, AVX where present). Off by default so that the default build stays
+# portable. Still -std=c++20, hence -ffp-contract=off: no multiply-add is fused behind the
+# source's back, and no -ffast-math.
+option(UMVR_NATIVE "Benchmark build: -march=native (not portable)" OFF)
 
 add_compile_options(-Wall -Wextra)
+if(UMVR_NATIVE)
+  add_compile_options(-march=native)
+endif()
 if(UMVR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -27,6 +35,11 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(UMVR_FLAGS "${CMAKE_CXX_FLAGS_${_bt}} -Wall -Wextra")
 if(UMVR_SANITIZE)
   string(APPEND UMVR_FLAGS " -fsanitize=address,undefined")
+endif()
+set(UMVR_BUILD_KIND portable)
+if(UMVR_NATIVE)
+  string(APPEND UMVR_FLAGS " -march=native")
+  set(UMVR_BUILD_KIND native)
 endif()
 
 # OpenImageIO's CMake package on Debian 12 names OpenCV's include directory even when OpenCV
@@ -57,7 +70,7 @@ add_custom_target(umvr_version
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/harness/version.h.in -DDST=${PROJECT_BINARY_DIR}/generated/version.h
           -DGIT_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_CXX_COMPILER_ID=${CMAKE_CXX_COMPILER_ID}
           -DCMAKE_CXX_COMPILER_VERSION=${CMAKE_CXX_COMPILER_VERSION} "-DUMVR_FLAGS=${UMVR_FLAGS}"
-          -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+          -DUMVR_BUILD_KIND=${UMVR_BUILD_KIND}          -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
   BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/version.h)
 
 add_subdirectory(algorithms)

@@ -66,7 +66,7 @@ nlohmann::json buildContext() {
   char host[256] = {0};
   gethostname(host, sizeof host - 1);
   return {{"gitSha", kUmvrGitSha},     {"compiler", kUmvrCompiler}, {"flags", kUmvrFlags},
-          {"buildType", kUmvrBuildType}, {"cpu", cpu},              {"host", host},
+          {"buildType", kUmvrBuildType}, {"build", kUmvrBuildKind}, {"cpu", cpu},              {"host", host},
           {"hardwareThreads", sysconf(_SC_NPROCESSORS_ONLN)}};
 }
 

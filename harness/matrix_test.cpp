@@ -176,7 +176,7 @@ TEST_F(HarnessTest, TinyMatrixWritesEveryFieldAndARerunSkipsDoneCells) {
     } else {
       EXPECT_GT(j["counters"]["events"].value("instructions", 1u), 0u);
     }
-    for (const char* k : {"gitSha", "compiler", "flags", "cpu", "buildType"})
+    for (const char* k : {"gitSha", "compiler", "flags", "cpu", "buildType", "build"})
       EXPECT_FALSE(j["context"][k].get<std::string>().empty()) << k;
     EXPECT_GT(j["rss"]["peakBytes"].get<std::uint64_t>(), 0u);
     EXPECT_EQ(j["rss"]["baselinePeakBytes"].get<std::uint64_t>(), baseRss);

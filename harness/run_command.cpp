@@ -21,6 +21,7 @@
 #include "perf_counters.h"
 #include "run_args.h"
 #include "scene.h"
+#include "timed_frame.h"
 
 namespace umvr {
 namespace {
@@ -28,14 +29,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// CPU time of the whole process (all render threads): robust where the machine is shared,
-// unlike the wall clock, which also counts the time other processes held the cores.
-double processCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 
 nlohmann::json timingJson(const std::vector<double>& v);
 

@@ -1,8 +1,15 @@
 #include "timed_frame.h"
 
 #include <chrono>
+#include <ctime>
 
 namespace umvr {
+
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 
 TimedFrame prepareAndRender(Renderer& renderer, const Mesh& mesh, CountingResource& memory, const View& view,
                             const Integrator& integrator) {

@@ -15,6 +15,10 @@ struct TimedFrame {
   double renderSeconds = 0;   // steady clock around render
 };
 
+// CPU time of the whole process (all render threads): robust where the machine is shared,
+// unlike the wall clock, which also counts the time other processes held the cores.
+double processCpuSeconds();
+
 // Prepare `renderer` on `mesh` (its structures counted by `memory`, which must outlive the
 // renderer) and render one frame of `view`.
 TimedFrame prepareAndRender(Renderer& renderer, const Mesh& mesh, CountingResource& memory, const View& view,

@@ -69,6 +69,7 @@ class BunykWalker {
     Real farDepth = -std::numeric_limits<Real>::infinity();  // depth of the last boundary exit
     std::uint64_t steps = 0;
     int stalled = 0;  // consecutive zero-length steps
+    SegmentCarry carry;
     for (std::uint32_t k = first; k < last; ++k) {
       const BunykEntry<Real> entry = entries_[k];
       if (entry.depth < farDepth) continue;  // an entry the previous walk already passed
@@ -86,7 +87,7 @@ class BunykWalker {
           return px;
         }
         const Real exitScalar = params_[exit].scalarAt(p);
-        integrator_.segment(std::max(0.0, double(exitDepth) - double(depth)), double(scalar), double(exitScalar), px);
+        integrator_.segment(std::max(0.0, double(exitDepth) - double(depth)), double(scalar), double(exitScalar), px, carry);
         ++stats.segments;
         ++stats.cellSteps;
         if (integrator_.done(px)) return px;

@@ -50,50 +50,54 @@ double dawson(double x) {
 }
 
 // Small a, b: ∫₀¹ exp(-q(u)) du with q = a u + c u², c = (b - a) / 2, expanded in powers of
-// q; |q| <= max(a, b) < 0.05, so nine terms leave < 1e-17. Returns the moments
-// M_n = ∫₀¹ q^n du = Σ_k C(n,k) a^k c^(n-k) / (2n - k + 1) for n = 0..kSeriesTerms.
-constexpr int kSeriesTerms = 9;
-void qMoments(double a, double b, double m[kSeriesTerms + 1]) {
-  const double c = 0.5 * (b - a);
-  double aPow[kSeriesTerms + 1], cPow[kSeriesTerms + 1];
-  aPow[0] = cPow[0] = 1.0;
-  for (int i = 1; i <= kSeriesTerms; ++i) aPow[i] = aPow[i - 1] * a, cPow[i] = cPow[i - 1] * c;
-  for (int n = 0; n <= kSeriesTerms; ++n) {
-    double inner = 0.0, binom = 1.0;
+// q; |q| <= max(a, b) < 0.05, so terms up to q^9 leave < 1e-17. With the moments
+// M_n = ∫₀¹ q^n du = Σ_k C(n,k) a^k c^(n-k) / (2n - k + 1), Psi = Σ_n (-1)^n M_n / n! is a
+// polynomial in (a, c) whose coefficients are computed once; so are those of 1 - Psi and of
+// Psi - zeta (zeta = exp(-(a + c)) = Σ_n (-1)^n (a + c)^n / n!), which are summed from their
+// own coefficients so that thin segments keep their relative accuracy (both differences
+// would cancel catastrophically in double). Evaluated by Horner's rule: about 55
+// multiply-adds and no division per piece.
+constexpr int kSeriesOrder = 9;
+struct SeriesCoefficients {
+  double psi[kSeriesOrder + 1][kSeriesOrder + 1];    // [k][j]: coefficient of a^k c^j
+  double front[kSeriesOrder + 1][kSeriesOrder + 1];  // 1 - Psi
+  double back[kSeriesOrder + 1][kSeriesOrder + 1];   // Psi - zeta
+};
+
+SeriesCoefficients makeSeriesCoefficients() {
+  SeriesCoefficients s{};
+  double fact = 1.0;  // (-1)^n / n!
+  for (int n = 0; n <= kSeriesOrder; ++n) {
+    if (n > 0) fact *= -1.0 / n;
+    double binom = 1.0;  // C(n, k)
     for (int k = 0; k <= n; ++k) {
-      inner += binom * aPow[k] * cPow[n - k] / double(2 * n - k + 1);
+      const int j = n - k, d = 2 * n - k + 1;
+      const double w = fact * binom;
+      s.psi[k][j] = w / d;
+      if (n > 0) {
+        s.front[k][j] = -w / d;
+        s.back[k][j] = -w * (d - 1) / d;  // w (1 / d - 1)
+      }
       binom = binom * (n - k) / (k + 1);
     }
-    m[n] = inner;
   }
+  return s;
 }
 
-double psiSeries(double a, double b) {
-  double m[kSeriesTerms + 1];
-  qMoments(a, b, m);
-  double sum = 0.0, fact = 1.0;
-  for (int n = 0; n <= kSeriesTerms; ++n) {
-    if (n > 0) fact *= -1.0 / n;
-    sum += fact * m[n];
+const SeriesCoefficients kSeries = makeSeriesCoefficients();
+
+// Σ_k a^k Σ_j t[k][j] c^j, both sums by Horner's rule.
+inline double seriesValue(const double (&t)[kSeriesOrder + 1][kSeriesOrder + 1], double a, double c) {
+  double sum = 0.0;
+  for (int k = kSeriesOrder; k >= 0; --k) {
+    double q = 0.0;
+    for (int j = kSeriesOrder - k; j >= 0; --j) q = q * c + t[k][j];
+    sum = sum * a + q;
   }
   return sum;
 }
 
-// 1 - Psi and Psi - zeta for small a + b, summed term by term so that thin segments keep
-// their relative accuracy (both differences would cancel catastrophically in double).
-void psiWeightsSeries(double a, double b, double& wFront, double& wBack) {
-  double m[kSeriesTerms + 1];
-  qMoments(a, b, m);
-  const double h = 0.5 * (a + b);
-  double fact = 1.0, hPow = 1.0;
-  wFront = wBack = 0.0;
-  for (int n = 1; n <= kSeriesTerms; ++n) {
-    fact *= -1.0 / n;
-    hPow *= h;
-    wFront -= fact * m[n];
-    wBack += fact * (m[n] - hPow);
-  }
-}
+double psiSeries(double a, double b) { return seriesValue(kSeries.psi, a, 0.5 * (b - a)); }
 
 }  // namespace
 
@@ -165,32 +169,16 @@ Integrator::Integrator(IntegratorKind kind, TransferFunction tf, bool earlyTermi
   }
 }
 
-double Integrator::psiTable(double a, double b) const {
-  const int n = tableSize_;
-  const double ga = a / (1.0 + a) * (n - 1), gb = b / (1.0 + b) * (n - 1);
-  const int ia = std::min(int(ga), n - 2), ib = std::min(int(gb), n - 2);
-  const double fa = ga - ia, fb = gb - ib;
-  const float* row0 = &table_[std::size_t(ib) * n + ia];
-  const float* row1 = row0 + n;
-  return (1 - fb) * ((1 - fa) * row0[0] + fa * row0[1]) + fb * ((1 - fa) * row1[0] + fa * row1[1]);
-}
-
-PieceResult Integrator::piece(double D, const TfSample& f, const TfSample& b) const {
-  if (kind_ == IntegratorKind::Average || kind_ == IntegratorKind::Midpoint) {
-    const double alpha = -std::expm1(-D * 0.5 * (f.tau + b.tau));
-    return {0.5 * (f.r + b.r) * alpha, 0.5 * (f.g + b.g) * alpha, 0.5 * (f.b + b.b) * alpha, alpha};
+void Integrator::exactWeights(double ta, double tb, double zeta, double& wf, double& wb) {
+  if (ta + tb < 0.05) {
+    const double c = 0.5 * (tb - ta);
+    wf = seriesValue(kSeries.front, ta, c);
+    wb = seriesValue(kSeries.back, ta, c);
+    return;
   }
-  const double ta = f.tau * D, tb = b.tau * D;
-  const double alpha = -std::expm1(-0.5 * (ta + tb));
-  double wf, wb;
-  if (kind_ == IntegratorKind::Exact && ta + tb < 0.05) {
-    psiWeightsSeries(ta, tb, wf, wb);
-  } else {
-    const double ps = psi(ta, tb);
-    wf = 1.0 - ps;
-    wb = ps - (1.0 - alpha);
-  }
-  return {f.r * wf + b.r * wb, f.g * wf + b.g * wb, f.b * wf + b.b * wb, alpha};
+  const double ps = psiExact(ta, tb);
+  wf = 1.0 - ps;
+  wb = ps - zeta;
 }
 
 }  // namespace umvr

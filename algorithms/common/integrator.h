@@ -6,10 +6,13 @@
 // Integrators and their measured accuracy (max abs error of one piece's colour and alpha
 // against `exact`, over 200,000 random pieces with D·tau in [0, 50] and colours in [0, 1];
 // integrator_test.cpp re-measures these and fails if they are exceeded):
-//   exact     closed-form Psi in double (erfcx for b > a, Dawson for b < a, series when
-//             a + b < 0.05): relative error 1.9e-13 worst over 3000 segments with optical
-//             depths 1e-9..1e3 against adaptive Gauss–Kronrod quadrature (bound tested: 1e-9)
-//   psi1024   1024² float table of Psi over gamma = x/(1+x), bilinear: 1.15e-5
+//   exact     closed-form Psi in double (erfcx for b > a, Dawson for b < a, and when
+//             a + b < 0.05 the power series as a polynomial with precomputed coefficients,
+//             by Horner's rule): relative error against adaptive Gauss–Kronrod quadrature
+//             over 3000 segments with optical depths 1e-9..1e3 printed by integrator_test
+//             (bound tested: 1e-9)
+//   psi1024   1024² float table of Psi over gamma = x/(1+x), bilinear, alpha = 1 - exp(-x)
+//             (within 1.2e-16 of -expm1, tested): 1.15e-5
 //   psi512    512² table: 4.7e-5
 //   average   average colour and tau per piece: 0.48 (thick pieces; error -> 0 as D·tau -> 0)
 //   midpoint  one transfer-function sample at the segment's mid scalar, no split at control
@@ -19,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -44,6 +48,17 @@ struct PieceResult {
   double r, g, b, alpha;
 };
 
+// What a ray keeps between its segments: the back sample of the last one (scalar, its
+// transfer-function interval and the sample there). Consecutive segments of a ray share that
+// scalar (the face between two cells), so the next segment starts from it instead of
+// searching and sampling again; a segment that does not start there is sampled afresh, so a
+// stale carry costs time, never accuracy. One per ray, on the caller's stack.
+struct SegmentCarry {
+  double s = std::numeric_limits<double>::quiet_NaN();
+  int k = -1;
+  TfSample sample{0, 0, 0, 0};
+};
+
 class Integrator {
  public:
   Integrator(IntegratorKind kind, TransferFunction tf, bool earlyTermination = false);
@@ -59,9 +74,13 @@ class Integrator {
   // Integrate the segment of length `length` whose scalar goes linearly from sFront to
   // sBack, and composite it behind `px`. Returns the number of linear pieces. Inline: it is
   // called once per cell step by every algorithm.
-  int segment(double length, double sFront, double sBack, Rgba& px) const;
+  int segment(double length, double sFront, double sBack, Rgba& px, SegmentCarry& carry) const;
+  int segment(double length, double sFront, double sBack, Rgba& px) const {
+    SegmentCarry carry;
+    return segment(length, sFront, sBack, px, carry);
+  }
 
-  // One linear piece with front/back samples (for tests).
+  // One linear piece with front/back samples (inline: every segment composites at least one).
   PieceResult piece(double length, const TfSample& f, const TfSample& b) const;
 
  private:
@@ -71,6 +90,14 @@ class Integrator {
     double s0;
     TfSample value, slope;
   };
+  // The interval of s, searched from interval k (the neighbour's, usually the same one).
+  int locateFrom(int k, double s) const {
+    if (!(s == s)) return -1;  // NaN: as locate
+    const int n = int(breaks_.size());
+    while (k + 1 < n && breaks_[std::size_t(k + 1)] <= s) ++k;
+    while (k >= 0 && breaks_[std::size_t(k)] > s) --k;
+    return k;
+  }
   int locate(double s) const {
     int k = 0;
     const int n = int(breaks_.size());
@@ -92,7 +119,8 @@ class Integrator {
     return {p.r, p.g, p.b, p.tau};
   }
   double psiTable(double a, double b) const;
-  double psi(double a, double b) const { return tableSize_ ? psiTable(a, b) : psiExact(a, b); }
+  // `exact`'s colour weights 1 - Psi and Psi - zeta (zeta = exp(-(ta + tb) / 2)).
+  static void exactWeights(double ta, double tb, double zeta, double& wf, double& wb);
   void compositePiece(double length, const TfSample& f, const TfSample& b, Rgba& px) const {
     const PieceResult p = piece(length, f, b);
     const double t = 1.0 - px.a;
@@ -111,7 +139,44 @@ class Integrator {
   std::vector<float> table_;  // Psi over (gamma_a, gamma_b), row-major in gamma_b
 };
 
-inline int Integrator::segment(double D, double sf, double sb, Rgba& px) const {
+// Bilinear lookup at gamma = x / (1 + x) for both arguments, with one division:
+// a / (1 + a) = a (1 + b) / ((1 + a)(1 + b)). Arguments are clamped to 1e150 so that the
+// product cannot overflow; gamma is 1 in double from 2^53 on anyway.
+inline double Integrator::psiTable(double a, double b) const {
+  const int n = tableSize_;
+  a = std::min(a, 1e150), b = std::min(b, 1e150);
+  const double a1 = 1.0 + a, b1 = 1.0 + b, scale = (n - 1) / (a1 * b1);
+  const double ga = a * b1 * scale, gb = b * a1 * scale;
+  const int ia = std::min(int(ga), n - 2), ib = std::min(int(gb), n - 2);
+  const double fa = ga - ia, fb = gb - ib;
+  const float* row0 = &table_[std::size_t(ib) * n + ia];
+  const float* row1 = row0 + n;
+  return (1 - fb) * ((1 - fa) * row0[0] + fa * row0[1]) + fb * ((1 - fa) * row1[0] + fa * row1[1]);
+}
+
+inline PieceResult Integrator::piece(double D, const TfSample& f, const TfSample& b) const {
+  if (kind_ == IntegratorKind::Average || kind_ == IntegratorKind::Midpoint) {
+    const double alpha = -std::expm1(-D * 0.5 * (f.tau + b.tau));
+    return {0.5 * (f.r + b.r) * alpha, 0.5 * (f.g + b.g) * alpha, 0.5 * (f.b + b.b) * alpha, alpha};
+  }
+  const double ta = f.tau * D, tb = b.tau * D;
+  double alpha, wf, wb;
+  if (kind_ == IntegratorKind::Exact) {
+    alpha = -std::expm1(-0.5 * (ta + tb));
+    exactWeights(ta, tb, 1.0 - alpha, wf, wb);
+  } else {
+    // The tables' error (>= 1.15e-5) dwarfs that of 1 - exp(x) against -expm1(x), which is
+    // at most 1.2e-16 absolute (measured in integrator_test.cpp): exp is the cheaper call.
+    const double zeta = std::exp(-0.5 * (ta + tb));
+    const double ps = psiTable(ta, tb);
+    alpha = 1.0 - zeta;
+    wf = 1.0 - ps;
+    wb = ps - zeta;
+  }
+  return {f.r * wf + b.r * wb, f.g * wf + b.g * wb, f.b * wf + b.b * wb, alpha};
+}
+
+inline int Integrator::segment(double D, double sf, double sb, Rgba& px, SegmentCarry& carry) const {
   if (!(D > 0)) return 0;
   if (kind_ == IntegratorKind::Midpoint) {
     const double sm = 0.5 * (sf + sb);
@@ -119,9 +184,20 @@ inline int Integrator::segment(double D, double sf, double sb, Rgba& px) const {
     compositePiece(D, m, m, px);
     return 1;
   }
-  const int kf = locate(sf), kb = locate(sb);
+  int kf;
+  TfSample f;
+  if (sf == carry.s) {
+    kf = carry.k;
+    f = carry.sample;
+  } else {
+    kf = locate(sf);
+    f = sampleIn(kf, sf);
+  }
+  const int kb = locateFrom(kf, sb);
+  const TfSample back = sampleIn(kb, sb);
+  carry = {sb, kb, back};
   if (kf == kb) {
-    compositePiece(D, sampleIn(kf, sf), sampleIn(kb, sb), px);
+    compositePiece(D, f, back, px);
     return 1;
   }
   // Split at every control point strictly between sf and sb, in the ray's order: indices
@@ -130,7 +206,6 @@ inline int Integrator::segment(double D, double sf, double sb, Rgba& px) const {
   const double lo = rising ? sf : sb, hi = rising ? sb : sf, inv = 1.0 / (sb - sf);
   const int step = rising ? 1 : -1;
   double t0 = 0.0;
-  TfSample f = sampleIn(kf, sf);
   int pieces = 0;
   for (int k = rising ? kf + 1 : kf; rising ? k <= kb : k > kb; k += step) {
     const double sk = breaks_[std::size_t(k)];
@@ -142,7 +217,7 @@ inline int Integrator::segment(double D, double sf, double sb, Rgba& px) const {
     f = b;
     t0 = t1;
   }
-  compositePiece(D * (1.0 - t0), f, sampleIn(kb, sb), px);
+  compositePiece(D * (1.0 - t0), f, back, px);
   return pieces + 1;
 }
 

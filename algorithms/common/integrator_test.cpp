@@ -158,6 +158,53 @@ TEST(Integrator, SplitsAtControlPointsInRayOrder) {
   EXPECT_NEAR(fwd.r, 0.0, 1e-14);
 }
 
+// A ray's carry (the back sample of its last segment) changes nothing: the same colour, bit
+// for bit, and the same piece counts as sampling both ends of every segment afresh, for
+// rising, falling and jumping scalars, repeated and coincident control points included.
+TEST(Integrator, CarryGivesTheSameSegments) {
+  const TransferFunction tf({{0, 1, 0, 0, 0.5}, {0.2, 0.5, 0.5, 0, 3}, {0.5, 0, 1, 0, 0}, {0.5, 0, 0, 1, 2},
+                             {0.7, 1, 1, 0, 8}, {0.9, 0.2, 0.2, 0.2, 1}, {1, 0, 0, 1, 4}});
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(-0.2, 1.2), len(0, 0.3);
+  for (IntegratorKind kind : {IntegratorKind::Exact, IntegratorKind::Psi1024, IntegratorKind::Average}) {
+    const Integrator integ(kind, tf);
+    for (int ray = 0; ray < 500; ++ray) {
+      Rgba carried, fresh;
+      SegmentCarry carry;
+      double s = u(rng);
+      for (int step = 0; step < 40; ++step) {
+        // Mostly small moves, sometimes a jump across several control points, sometimes a
+        // control point itself, sometimes a segment that does not start where the last ended.
+        double next = step % 9 == 0 ? u(rng) : s + 0.05 * (u(rng) - 0.5);
+        if (step % 13 == 0) next = 0.5;
+        const double front = step % 17 == 0 ? u(rng) : s;
+        const double D = step % 11 == 0 ? 0.0 : len(rng);
+        ASSERT_EQ(integ.segment(D, front, next, carried, carry), integ.segment(D, front, next, fresh));
+        ASSERT_EQ(carried.r, fresh.r);
+        ASSERT_EQ(carried.g, fresh.g);
+        ASSERT_EQ(carried.b, fresh.b);
+        ASSERT_EQ(carried.a, fresh.a);
+        s = next;
+      }
+    }
+  }
+}
+
+// The table integrators take alpha as 1 - exp(-x) (exp is cheaper than expm1); measured
+// here: its absolute error against exact's -expm1(-x) stays at the rounding of 1 - zeta.
+TEST(Integrator, TableAlphaWithinRoundingOfExpm1) {
+  const TransferFunction tf({{0, 0, 0, 0, 0}, {1, 1, 1, 1, 1}});
+  const Integrator ref(IntegratorKind::Exact, tf), table(IntegratorKind::Psi1024, tf);
+  std::mt19937_64 rng(3);
+  double worst = 0;
+  for (int n = 0; n < 200000; ++n) {
+    const TfSample f{0.5, 0.5, 0.5, logUniform(rng, 1e-12, 60)}, b{0.5, 0.5, 0.5, logUniform(rng, 1e-12, 60)};
+    worst = std::max(worst, std::fabs(ref.piece(1.0, f, b).alpha - table.piece(1.0, f, b).alpha));
+  }
+  std::printf("psi1024 alpha: max abs error against -expm1 %.3g\n", worst);
+  EXPECT_LE(worst, 1.2e-16);
+}
+
 TEST(Integrator, CompositingIsFrontToBack) {
   const TransferFunction tf({{0, 1, 0, 0, 1}, {1, 0, 0, 1, 1}});
   const Integrator integ(IntegratorKind::Exact, tf);

@@ -29,7 +29,9 @@ inline int grow(double* e, int n, double b) {
   return n + 1;
 }
 
-int exactOrient(P2 a, P2 b, P2 c) {
+}  // namespace
+
+int orient2dExact(P2 a, P2 b, P2 c) {
   // (b - a) × (c - a) = bu*cv - bu*av - au*cv - bv*cu + bv*au + av*cu   (the au*av terms cancel)
   double terms[12];
   int k = 0;
@@ -53,36 +55,11 @@ int exactOrient(P2 a, P2 b, P2 c) {
   return 0;
 }
 
-}  // namespace
-
-int orient2dSign(P2 a, P2 b, P2 c) {
-  if (const int s = orient2dFilter(a, b, c)) return s;
-  return exactOrient(a, b, c);
-}
-
-int edgeSide(P2 a, P2 b, P2 p, bool& degenerate) {
-  const int s = orient2dSign(a, b, p);
-  if (s != 0) return s;
-  degenerate = true;
+int perturbedSide(P2 a, P2 b) {
   // (b - a) × (ε, εη) = ε((bu - au) η - (bv - av)): the sign of -(bv - av), else of (bu - au).
   if (b.v != a.v) return b.v > a.v ? -1 : 1;
   if (b.u != a.u) return b.u > a.u ? 1 : -1;
   return 0;
-}
-
-int triangleHit(std::uint32_t ia, P2 a, std::uint32_t ib, P2 b, std::uint32_t ic, P2 c, P2 p,
-                std::uint64_t& degenerateEvents) {
-  const int area = orient2dSign(a, b, c);
-  if (area == 0) return 0;
-  bool deg = false;
-  const int s0 = edgeSideCanonical(ia, a, ib, b, p, deg);
-  int result = 0;
-  if (s0 == area) {
-    const int s1 = edgeSideCanonical(ib, b, ic, c, p, deg);
-    if (s1 == area && edgeSideCanonical(ic, c, ia, a, p, deg) == area) result = area;
-  }
-  if (deg) ++degenerateEvents;
-  return result;
 }
 
 }  // namespace umvr

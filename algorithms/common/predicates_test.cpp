@@ -41,6 +41,60 @@ TEST(Predicates, Orient2dIsExactOnNearlyCollinearPoints) {
   EXPECT_GT(naiveWrong, 100);   // and cases plain double arithmetic gets wrong
 }
 
+// The shared fast path (filter, then an exact 0 for coincident points) against exact
+// arithmetic alone, on triples with coincident points, collinear ones and general ones.
+TEST(Predicates, FastPathAgreesWithExactArithmetic) {
+  std::mt19937_64 rng(4);
+  std::uniform_int_distribution<int> coord(-3, 3), pick(0, 3);
+  int coincident = 0;
+  for (int n = 0; n < 100000; ++n) {
+    P2 q[3];
+    for (P2& x : q) x = {coord(rng) * 0.75, coord(rng) * 0.5};
+    if (pick(rng) == 0) q[pick(rng) % 3] = q[(n + 1) % 3];
+    coincident += (q[0].u == q[1].u && q[0].v == q[1].v) || (q[1].u == q[2].u && q[1].v == q[2].v) ||
+                  (q[0].u == q[2].u && q[0].v == q[2].v);
+    ASSERT_EQ(orient2dSign(q[0], q[1], q[2]), orient2dExact(q[0], q[1], q[2]));
+    ASSERT_EQ(orient2dSign(q[0], q[1], q[2]), exactSign(q[0], q[1], q[2]));
+  }
+  EXPECT_GT(coincident, 10000);  // the sample really has coincident vertices
+}
+
+// A projected edge of zero length (a grid line along the view) has side 0 and counts as a
+// degenerate event, as the perturbation defines it, in either direction.
+TEST(Predicates, ZeroLengthEdgeHasSideZero) {
+  const P2 a{1.5, 2.5}, p{3.25, -1.0};
+  bool degenerate = false;
+  EXPECT_EQ(edgeSideCanonical(4, a, 9, a, p, degenerate), 0);
+  EXPECT_TRUE(degenerate);
+  degenerate = false;
+  EXPECT_EQ(edgeSideCanonical(9, a, 4, a, p, degenerate), 0);
+  EXPECT_TRUE(degenerate);
+}
+
+// triangleHitOriented (the orientation computed once per face) is triangleHit, answers and
+// degenerate counts, on lattice triangles whose edges pass through pixel centres.
+TEST(Predicates, TriangleHitOrientedIsTriangleHit) {
+  std::mt19937_64 rng(8);
+  std::uniform_int_distribution<int> coord(0, 6);
+  std::uint64_t degOriented = 0, degPlain = 0;
+  int hits = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const P2 a{double(coord(rng)), double(coord(rng))}, b{double(coord(rng)), double(coord(rng))},
+        c{double(coord(rng)), double(coord(rng))}, p{double(coord(rng)), double(coord(rng))};
+    const int area = orient2dSign(a, b, c);
+    const int plain = triangleHit(3, a, 1, b, 2, c, p, degPlain);
+    if (area == 0) {
+      EXPECT_EQ(plain, 0);
+      continue;
+    }
+    ASSERT_EQ(triangleHitOriented(3, a, 1, b, 2, c, area, p, degOriented), plain);
+    hits += plain != 0;
+  }
+  EXPECT_EQ(degOriented, degPlain);
+  EXPECT_GT(degPlain, 1000u);
+  EXPECT_GT(hits, 1000);
+}
+
 TEST(Predicates, PerturbedEdgeSideIsNeverZeroAndAntisymmetric) {
   const P2 a{0, 0}, b{2, 2};
   for (P2 p : {P2{1, 1}, P2{0, 0}, P2{2, 2}, P2{3, 3}, P2{-1, -1}}) {

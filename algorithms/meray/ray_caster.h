@@ -133,6 +133,7 @@ class RayCaster final : public Renderer {
     const ViewPoint<double>* vv = frame_->viewVertices.data();
     FaceStore& store = *store_;
     bool resolved = true;
+    SegmentCarry carry;
     auto hit = [&](const Tri& t) {
       return triangleHit(t[0], P2{vv[t[0]].u, vv[t[0]].v}, t[1], P2{vv[t[1]].u, vv[t[1]].v}, t[2],
                          P2{vv[t[2]].u, vv[t[2]].v}, p, stats.degenerateEvents);
@@ -196,7 +197,7 @@ class RayCaster final : public Renderer {
         const double zOut = fp.depthAt(p), sOut = fp.scalarAt(p);
         ++stats.cellSteps;
         ++stats.segments;
-        integrator.segment(std::max(0.0, zOut - zIn), sIn, sOut, px);
+        integrator.segment(std::max(0.0, zOut - zIn), sIn, sOut, px, carry);
         if (integrator.done(px)) return resolved;
         if (across == CellAdjacency::kNoCell) {
           zExit = zOut;

@@ -255,9 +255,9 @@ void VfRay<Real>::castVisibleFace(Walker<Real>& walker, const VisibleFace<Real>&
       // The face is clockwise (visible), so p is inside iff it is right of all three edges:
       // triangleHit(...) == -1.
       bool degenerate = false;
-      const bool inside = edgeSideFast(t[0], a, t[1], b, p, degenerate) < 0 &&
-                          edgeSideFast(t[1], b, t[2], c, p, degenerate) < 0 &&
-                          edgeSideFast(t[2], c, t[0], a, p, degenerate) < 0;
+      const bool inside = edgeSideCanonical(t[0], a, t[1], b, p, degenerate) < 0 &&
+                          edgeSideCanonical(t[1], b, t[2], c, p, degenerate) < 0 &&
+                          edgeSideCanonical(t[2], c, t[0], a, p, degenerate) < 0;
       if (degenerate) ++counters.degenerateEvents;
       if (!inside) continue;
       ++pass.entries;

@@ -17,23 +17,6 @@
 
 namespace umvr::vfray {
 
-// Side of the perturbed pixel point p relative to the directed edge a → b: the same value as
-// edgeSideCanonical (common/predicates.h), with its floating-point filter inlined for the
-// common case; only undecided determinants take the exact, perturbed path. An edge whose
-// ends project onto the same point (a grid line along the view: common in the PLOT3D
-// meshes seen along an axis) has side 0, as edgeSide gives it, without the exact path.
-[[gnu::always_inline]] inline int edgeSideFast(std::uint32_t ia, P2 a, std::uint32_t ib, P2 b, P2 p,
-                                               bool& degenerate) {
-  const bool forward = ia < ib;
-  const P2 s = forward ? a : b, t = forward ? b : a;
-  if (const int sign = orient2dFilter(s, t, p)) return forward ? sign : -sign;
-  if (a.u == b.u && a.v == b.v) {
-    degenerate = true;
-    return 0;
-  }
-  return edgeSideCanonical(ia, a, ib, b, p, degenerate);
-}
-
 // Triangle `lf` of cell c in its outward orientation (tet face opposite vertex lf, or hex
 // triangle lf of cellTriangles).
 inline Tri cellTriangle(const Mesh& mesh, std::uint32_t c, int lf) {
@@ -79,6 +62,7 @@ class Walker {
   Piece<Real> walkTet(std::uint32_t c, std::uint32_t x, std::uint32_t y, std::uint32_t z, Real zIn, Real sIn,
                       P2 p) {
     Piece<Real> piece{{}, zIn, zIn};
+    SegmentCarry carry;
     for (std::uint64_t step = 0; step < maxSteps_; ++step) {
       const std::uint32_t* v = mesh_.cell(c);
       auto local = [v](std::uint32_t w) { return v[0] == w ? 0 : v[1] == w ? 1 : v[2] == w ? 2 : v[3] == w ? 3 : -8; };
@@ -87,9 +71,9 @@ class Walker {
       const std::uint32_t d = v[ld];
       const P2 pd = point(d);
       bool degenerate = false;
-      int tx = edgeSideFast(d, pd, x, point(x), p, degenerate), ty = 2, tz = 2;
-      auto sideY = [&] { return ty == 2 ? (ty = edgeSideFast(d, pd, y, point(y), p, degenerate)) : ty; };
-      auto sideZ = [&] { return tz == 2 ? (tz = edgeSideFast(d, pd, z, point(z), p, degenerate)) : tz; };
+      int tx = edgeSideCanonical(d, pd, x, point(x), p, degenerate), ty = 2, tz = 2;
+      auto sideY = [&] { return ty == 2 ? (ty = edgeSideCanonical(d, pd, y, point(y), p, degenerate)) : ty; };
+      auto sideZ = [&] { return tz == 2 ? (tz = edgeSideCanonical(d, pd, z, point(z), p, degenerate)) : tz; };
       int lf;
       std::uint32_t a, b;  // the exit face is (b, a, d); the next cell enters through (a, b, d)
       if (tx < 0 && sideY() > 0) lf = lz, a = x, b = y;
@@ -103,7 +87,7 @@ class Walker {
       const Face& f = face(c * 4 + std::uint32_t(lf), c, Tri{b, a, d});
       const Real zOut = f.params.depthAt(p), sOut = f.params.scalarAt(p);
       const std::uint32_t next = f.neighbour;
-      integrate(zIn, zOut, sIn, sOut, piece.rgba);
+      integrate(zIn, zOut, sIn, sOut, piece.rgba, carry);
       piece.zOut = zOut;
       if (next == UseSet::kNoCell || integrator_.done(piece.rgba)) return piece;
       c = next, x = a, y = b, z = d, zIn = zOut, sIn = sOut;
@@ -117,6 +101,7 @@ class Walker {
   // exit is the nearest back hit at or beyond the entry depth (the ray's next crossing).
   Piece<Real> walkHex(std::uint32_t c, Real zIn, Real sIn, P2 p) {
     Piece<Real> piece{{}, zIn, zIn};
+    SegmentCarry carry;
     for (std::uint64_t step = 0; step < maxSteps_; ++step) {
       Tri tris[12];
       cellTriangles(mesh_, c, tris);
@@ -138,7 +123,7 @@ class Walker {
       const Face& f = faces_.v[best];
       const Real zOut = f.params.depthAt(p), sOut = f.params.scalarAt(p);
       const std::uint32_t next = f.neighbour;
-      integrate(zIn, zOut, sIn, sOut, piece.rgba);
+      integrate(zIn, zOut, sIn, sOut, piece.rgba, carry);
       piece.zOut = std::max(zOut, zIn);
       if (next == UseSet::kNoCell || integrator_.done(piece.rgba)) return piece;
       c = next, zIn = std::max(zOut, zIn), sIn = sOut;
@@ -148,9 +133,9 @@ class Walker {
   }
 
  private:
-  void integrate(Real zIn, Real zOut, Real sIn, Real sOut, Rgba& rgba) {
+  void integrate(Real zIn, Real zOut, Real sIn, Real sOut, Rgba& rgba, SegmentCarry& carry) {
     const Real length = zOut > zIn ? zOut - zIn : Real(0);
-    integrator_.segment(double(length), double(sIn), double(sOut), rgba);
+    integrator_.segment(double(length), double(sIn), double(sOut), rgba, carry);
     ++counters_.cellSteps;
     ++counters_.segments;
   }

@@ -1,4 +1,4 @@
-add_library(umvr_zsweep STATIC coverage.h zsweep.cpp face_table.cpp pixel_lists.cpp unit_pool.cpp)
+add_library(umvr_zsweep STATIC zsweep.cpp face_table.cpp pixel_lists.cpp unit_pool.cpp)
 target_link_libraries(umvr_zsweep PUBLIC umvr_common)
 file(GLOB ZSWEEP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(ZSWEEP_TESTS)

@@ -59,6 +59,7 @@ bool PixelLists::flush(double zFlush, const Integrator& integrator, FrameStats& 
       l.flags |= kHasFront;
     }
     Rgba& px = accum_[p];
+    SegmentCarry carry;  // within this flush; a pixel's next flush samples its front afresh
     for (;;) {
       const Unit& f = pool_[front];
       const std::uint32_t n = f.next;
@@ -66,7 +67,7 @@ bool PixelLists::flush(double zFlush, const Integrator& integrator, FrameStats& 
       const Unit& b = pool_[n];
       if (!(b.depth < zFlush)) break;
       if (l.inside > 0) {
-        integrator.segment(std::max(0.0, b.depth - f.depth), f.scalar, b.scalar, px);
+        integrator.segment(std::max(0.0, b.depth - f.depth), f.scalar, b.scalar, px, carry);
         ++segments;
       }
       l.inside = std::int8_t(l.inside + b.kind);

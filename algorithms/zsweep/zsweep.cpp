@@ -42,7 +42,7 @@
 #include <cmath>
 
 #include "../common/cell_topology.h"
-#include "coverage.h"
+#include "../common/predicates.h"
 
 namespace umvr {
 
@@ -94,7 +94,6 @@ void ZSweepRenderer::projectFace(std::uint32_t face, int width, int height, Fram
   // A face seen edge-on covers no pixel centre (triangleHit would say 0 everywhere).
   const int area = orient2dSign(pa, pb, pc);
   if (area == 0) return;
-  const zsweep::FaceCoverage coverage(f.v[0], pa, f.v[1], pb, f.v[2], pc, area);
   const std::vector<double>& s = mesh_->scalars;
   const double sa = s[f.v[0]], sb = s[f.v[1]], sc = s[f.v[2]];
   const FaceParams<double> fp = makeFaceParams(a, b, c, sa, sb, sc);
@@ -107,7 +106,7 @@ void ZSweepRenderer::projectFace(std::uint32_t face, int width, int height, Fram
   for (int j = r.j0; j <= r.j1; ++j) {
     for (int i = r.i0; i <= r.i1; ++i) {
       const P2 p = Camera::pixelCenter(i, j);
-      const int hit = coverage.hit(p, stats.degenerateEvents);
+      const int hit = triangleHitOriented(f.v[0], pa, f.v[1], pb, f.v[2], pc, area, p, stats.degenerateEvents);
       if (!hit) continue;
       // An outward boundary triangle seen clockwise (-1) is a front face: the ray enters.
       const std::int32_t kind = boundary ? (hit * orientation < 0 ? 1 : -1) : 0;

@@ -1,8 +1,9 @@
 // umvr-bench: Google Benchmark timings of every registered algorithm, for quick comparisons
 // while developing; the paper's tables come from `umvr matrix`, one process per run.
 //   Prepare/<algo>/<dataset>          view-independent preprocessing
-//   Render/<algo>/<dataset>/<res>     one frame, with counters ns_per_cell_step,
-//                                     rays_per_second and peak_heap_bytes
+//   Render/<algo>/<dataset>/<res>     one frame, with counters ns_per_cell_step (wall),
+//                                     cpu_ns_per_cell_step (process CPU time, steadier on a
+//                                     shared machine), rays_per_second and peak_heap_bytes
 // Datasets: UMVR_BENCH_DATASETS (comma-separated names of datasets/data/<name>.vtk or
 // builtin:NAME), default blunt and spx when built, else builtin:tunnel-16-tet5. Sizes:
 // UMVR_BENCH_SIZES (default 256,512). The reference is left out unless UMVR_BENCH_REFERENCE=1.
@@ -18,6 +19,7 @@
 #include "../../algorithms/common/error.h"
 #include "../../algorithms/common/registry.h"
 #include "../scene.h"
+#include "../timed_frame.h"
 
 namespace umvr {
 namespace {
@@ -73,17 +75,21 @@ void renderBench(benchmark::State& state, const std::string& algo, const Dataset
   renderer->prepare(d->mesh, memory);
   Image image(view.imageWidth, view.imageHeight);
   FrameStats stats;
-  double renderSeconds = 0;  // the render alone, without the image clear
+  double renderSeconds = 0, renderCpuSeconds = 0;  // the render alone, without the image clear
   for (auto _ : state) {
     image.clear();
     stats = FrameStats();
+    const double cpu0 = processCpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
     renderer->render(view, integrator, image, stats);
     renderSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    renderCpuSeconds += processCpuSeconds() - cpu0;
   }
   const double frames = double(state.iterations());
   state.counters["rays_per_second"] = renderSeconds > 0 ? double(stats.rays) * frames / renderSeconds : 0;
   state.counters["ns_per_cell_step"] = stats.cellSteps ? 1e9 * renderSeconds / (frames * double(stats.cellSteps)) : 0;
+  state.counters["cpu_ns_per_cell_step"] =
+      stats.cellSteps ? 1e9 * renderCpuSeconds / (frames * double(stats.cellSteps)) : 0;
   state.counters["peak_heap_bytes"] = double(memory.peakBytes());
   state.counters["cell_steps"] = double(stats.cellSteps);
 }

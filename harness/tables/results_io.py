@@ -108,7 +108,8 @@ def context_line(runs):
     for r in runs:
         if r["status"] == "ok":
             c = r["json"]["context"]
-            return (f"git {', '.join(git_shas(runs))}, {c.get('compiler')}, flags `{c.get('flags')}`, "
+            return (f"git {', '.join(git_shas(runs))}, {c.get('build', 'portable')} build, {c.get('compiler')}, "
+                    f"flags `{c.get('flags')}`, "
                     f"CPU {c.get('cpu')} ({c.get('hardwareThreads')} hardware threads), host {c.get('host')}")
     return "no successful run"
 

@@ -1,0 +1,19 @@
+# Per-step cost (issue 11): `make perf` writes results/perf.md (harness/perf/perf_report.py):
+# every algorithm, one thread, psi1024, Blunt and SPX at PERF_SIZE (default 512), CPU time
+# and callgrind instructions per cell step. `make build-native` is the benchmark build
+# (-march=native, build dir build-native); `make perf NATIVE=1` measures that build.
+NATIVE_BUILD ?= build-native
+PERF_SIZE    ?= 512
+PERF_REPEAT  ?= 5
+
+.PHONY: perf build-native
+
+perf: $(if $(NATIVE),build-native,build) datasets
+	$(PY) harness/perf/perf_report.py --umvr $(if $(NATIVE),$(NATIVE_BUILD)/bin/umvr,$(UMVR)) --size $(PERF_SIZE) --repeat $(PERF_REPEAT) \
+	  $(if $(DATASETS),--datasets $(DATASETS)) $(if $(ALGORITHMS),--algorithms $(ALGORITHMS))
+
+$(NATIVE_BUILD)/CMakeCache.txt:
+	cmake -S . -B $(NATIVE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUMVR_NATIVE=ON
+
+build-native: deps $(NATIVE_BUILD)/CMakeCache.txt
+	cmake --build $(NATIVE_BUILD) -j $(JOBS)
