@@ -23,6 +23,7 @@
 #include "run_args.h"
 #include "run_result.h"
 #include "scene.h"
+#include "timed_frame.h"
 
 namespace umvr {
 namespace {

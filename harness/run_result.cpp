@@ -1,15 +1,8 @@
 #include "run_result.h"
 
 #include <algorithm>
-#include <ctime>
 
 namespace umvr {
-
-double processCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());

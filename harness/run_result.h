@@ -10,9 +10,6 @@
 
 namespace umvr {
 
-// CPU time of the whole process (all render threads): robust where the machine is shared,
-// unlike the wall clock, which also counts the time other processes held the cores.
-double processCpuSeconds();
 double median(std::vector<double> v);
 // {"median", "min", "all"} of per-frame seconds (v not empty).
 nlohmann::json timingJson(const std::vector<double>& v);

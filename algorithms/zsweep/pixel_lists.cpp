@@ -55,6 +55,7 @@ bool PixelLists::flush(double zFlush, const Integrator& integrator, float* rgba,
     }
     float* out = rgba + 4 * std::size_t(p);
     Rgba px{out[0], out[1], out[2], out[3]};
+    SegmentCarry carry;  // within this flush; a pixel's next flush samples its front afresh
     for (;;) {
       const Unit& f = pool_[front];
       const std::uint32_t n = f.next;
@@ -62,7 +63,7 @@ bool PixelLists::flush(double zFlush, const Integrator& integrator, float* rgba,
       const Unit& b = pool_[n];
       if (!(b.depth < zFlush)) break;
       if (l.inside > 0) {
-        integrator.segment(std::max(0.0, b.depth - f.depth), f.scalar, b.scalar, px);
+        integrator.segment(std::max(0.0, b.depth - f.depth), f.scalar, b.scalar, px, carry);
         ++segments;
       }
       l.inside = std::int8_t(l.inside + b.kind);

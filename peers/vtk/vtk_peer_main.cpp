@@ -14,6 +14,7 @@
 #include "harness/json_report.h"
 #include "harness/run_args.h"
 #include "harness/run_result.h"
+#include "harness/timed_frame.h"
 #include "harness/scene.h"
 #include "vtk_peer.h"
 
