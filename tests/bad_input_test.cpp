@@ -171,6 +171,7 @@ TEST_F(Cli, BadOptions) {
   expectRejected(render({"--dir", "0,0,0"}), "dir");
   expectRejected(render({"--tf", bad("tf_unsorted.tf")}), "tf_unsorted.tf");
   expectRejected(render({"--tf", bad("tf_negative_tau.tf")}), "tf_negative_tau.tf");
+  expectRejected(render({"--tf", bad("tf_huge_colour.tf")}), "tf_huge_colour.tf");
   expectRejected(render({"--tf", "/no/such/tf.txt"}), "/no/such/tf.txt");
 }
 

@@ -15,6 +15,10 @@ using Tri = std::array<std::uint32_t, 3>;  // global vertex indices, outward ori
 inline constexpr int kTetFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 inline constexpr int kHexQuads[6][4] = {{0, 4, 7, 3}, {1, 2, 6, 5}, {0, 1, 5, 4},
                                         {3, 7, 6, 2}, {0, 3, 2, 1}, {4, 5, 6, 7}};
+// A hex as six tets around its diagonal 0-6, each positive for an undistorted, positively
+// oriented hex: the decomposition whose summed volume is the hex's (cellVolume).
+inline constexpr int kHexSixTets[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6},
+                                          {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
 
 // Split a quad (outward order a,b,c,d) along the diagonal through its smallest index.
 inline void splitQuad(const std::uint32_t q[4], Tri& t0, Tri& t1) {

@@ -3,6 +3,10 @@
 // (u, v) crossing it reads z = zu·u + zv·v + z0 and s = su·u + sv·v + s0. Computed the same
 // way by everyone so that a face shared by two cells gives both the same values.
 #pragma once
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
 #include "predicates.h"
 #include "view.h"
 
@@ -42,14 +46,18 @@ FaceParams<Real> makeFaceParams(const ViewPoint<Real>& a, const ViewPoint<Real>&
   return f;
 }
 
-// Project every vertex into view space (per frame, into a caller-owned array).
+// Project every vertex into view space (per frame, into a caller-owned array). In single
+// precision the depths are checked first (checkFloatDepths).
 template <class Real, class Vec>
 void projectVertices(const Camera& camera, const Mesh& mesh, Vec& out) {
   out.resize(mesh.points.size());
+  double zLo = INFINITY, zHi = -INFINITY;
   for (std::size_t v = 0; v < mesh.points.size(); ++v) {
     const Vec3 q = camera.project(mesh.points[v]);
     out[v] = {Real(q.x), Real(q.y), Real(q.z)};
+    if constexpr (!std::is_same_v<Real, double>) zLo = std::min(zLo, q.z), zHi = std::max(zHi, q.z);
   }
+  if constexpr (!std::is_same_v<Real, double>) checkFloatDepths(zLo, zHi);
 }
 
 }  // namespace umvr

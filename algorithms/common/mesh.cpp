@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cell_topology.h"
 #include "error.h"
+#include "orientation.h"
 
 namespace umvr {
 
@@ -32,11 +34,8 @@ double cellVolume(const Mesh& mesh, std::size_t c) {
   const std::uint32_t* v = mesh.cell(c);
   const auto& P = mesh.points;
   if (mesh.cellType == CellType::Tet) return tetVolume6(P[v[0]], P[v[1]], P[v[2]], P[v[3]]) / 6.0;
-  // Hex: the 6-tet decomposition around diagonal 0-6 (sign is what matters here).
-  static constexpr int kSix[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6},
-                                     {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
   double vol = 0;
-  for (const auto& t : kSix) vol += tetVolume6(P[v[t[0]]], P[v[t[1]]], P[v[t[2]]], P[v[t[3]]]);
+  for (const auto& t : kHexSixTets) vol += tetVolume6(P[v[t[0]]], P[v[t[1]]], P[v[t[2]]], P[v[t[3]]]);
   return vol / 6.0;
 }
 
@@ -65,12 +64,12 @@ void finalizeMesh(Mesh& mesh, const std::string& source) {
   mesh.zeroVolumeCells = 0;
   mesh.reorientedCells = 0;
   for (std::size_t c = 0; c < mesh.cellCount(); ++c) {
-    const double vol = cellVolume(mesh, c);
-    if (vol == 0.0) {
+    const int sign = cellVolumeSign(mesh, c);
+    if (sign == 0) {
       ++mesh.zeroVolumeCells;
       continue;
     }
-    if (vol > 0.0) continue;
+    if (sign > 0) continue;
     std::uint32_t* v = mesh.cells.data() + c * std::size_t(mesh.stride());
     if (mesh.cellType == CellType::Tet) {
       std::swap(v[2], v[3]);

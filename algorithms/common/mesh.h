@@ -36,13 +36,14 @@ struct Mesh {
 };
 
 // Validate and normalise a freshly loaded mesh: indices in range, finite coordinates and
-// scalars, at least one cell; orient every cell to positive volume (a hex is mirrored by
-// swapping its bottom and top quads), count zero-volume cells and keep them.
+// scalars, at least one cell; orient every cell to positive volume by its exact sign
+// (cellVolumeSign; a hex is mirrored by swapping its bottom and top quads), count zero-volume
+// cells and keep them.
 // Throws InputError naming `source`.
 void finalizeMesh(Mesh& mesh, const std::string& source);
 
-// Signed volume of a tetrahedron, six times (exact sign is not needed here: it decides
-// orientation only, and a zero-volume tet is kept whatever its order).
+// Signed volume of a tetrahedron, six times, in plain double (for measures; orientation is
+// decided by the exact orient3dSign of orientation.h).
 double tetVolume6(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 double cellVolume(const Mesh& mesh, std::size_t c);
 

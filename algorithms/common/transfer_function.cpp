@@ -18,6 +18,8 @@ TransferFunction::TransferFunction(std::vector<TfPoint> points, const std::strin
       if (!std::isfinite(x)) throw inputError(source, 0, "control point " + std::to_string(i) + " is not finite");
     if (p.r < 0 || p.g < 0 || p.b < 0 || p.tau < 0)
       throw inputError(source, 0, "control point " + std::to_string(i) + " has a negative colour or tau");
+    if (p.r > kMaxColour || p.g > kMaxColour || p.b > kMaxColour)
+      throw inputError(source, 0, "control point " + std::to_string(i) + " has a colour above 1e30");
     if (i > 0 && p.s < points_[i - 1].s)
       throw inputError(source, 0, "control points are not sorted by scalar (point " + std::to_string(i) + ")");
   }
@@ -44,6 +46,8 @@ TransferFunction TransferFunction::parse(const std::string& text, const std::str
     for (double x : {p.s, p.r, p.g, p.b, p.tau})
       if (!std::isfinite(x)) throw inputError(source, lineNo, "value is not finite");
     if (p.r < 0 || p.g < 0 || p.b < 0 || p.tau < 0) throw inputError(source, lineNo, "negative colour or tau");
+    if (p.r > kMaxColour || p.g > kMaxColour || p.b > kMaxColour)
+      throw inputError(source, lineNo, "colour above 1e30 (the image would overflow to NaN)");
     if (!pts.empty() && p.s < pts.back().s)
       throw inputError(source, lineNo, "scalar " + std::to_string(p.s) + " is smaller than the previous point's");
     pts.push_back(p);

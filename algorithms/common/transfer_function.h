@@ -11,6 +11,11 @@ struct TfPoint {
   double s, r, g, b, tau;
 };
 
+// The largest colour accepted: a composited channel never exceeds the largest colour, so
+// this keeps every sum finite in double and in the float image (larger colours overflowed
+// to infinity, and infinity times a transparency of 0 to NaN).
+inline constexpr double kMaxColour = 1e30;
+
 struct TfSample {
   double r, g, b, tau;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "error.h"
 
@@ -70,6 +71,16 @@ bool pixelRange(double uLo, double uHi, double vLo, double vHi, int W, int H, Pi
   out.j0 = int(std::max(j0, 0.0));
   out.j1 = int(std::min(j1, double(H - 1)));
   return out.i0 <= out.i1 && out.j0 <= out.j1;
+}
+
+void checkFloatDepths(double minDepth, double maxDepth) {
+  const double span = maxDepth - minDepth, far = std::max(std::abs(minDepth), std::abs(maxDepth));
+  if (far <= 1e30 && !(span > 0 && span < 1e-30)) return;
+  std::ostringstream o;
+  o.precision(3);
+  o << "--option precision=float: the mesh's depths span " << span << " world units out to " << far
+    << ", beyond single precision (spans of 1e-30 to 1e30); rescale the mesh or use precision=double";
+  throw InputError(o.str());
 }
 
 }  // namespace umvr

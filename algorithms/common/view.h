@@ -68,4 +68,10 @@ struct PixelRange {
 bool pixelRange(double uLo, double uHi, double vLo, double vHi, int imageWidth, int imageHeight,
                 PixelRange& out);
 
+// Depths in single precision must keep their differences: a depth beyond about 1e30 or a
+// depth span below about 1e-30 world units (a mesh scaled by 1e120 or 1e-150) would round
+// to infinity or to one value and render a silently blank image. Throws InputError naming
+// the option instead (Bunyk's default and VF-Ray's precision=float).
+void checkFloatDepths(double minDepth, double maxDepth);
+
 }  // namespace umvr

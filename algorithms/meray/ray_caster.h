@@ -13,11 +13,11 @@
 // Per frame: project the vertices ("viewVertices", 24 B/vertex), build the per-pixel entry
 // lists (entry_lists.h), then for each pixel and each entry in depth order walk the cells: the
 // exit is the cell's other triangle that holds the pixel's perturbed point with
-// triangleHit == +1 (a tet has exactly one, so after two misses the third is it; a hex that
-// is not convex may have two, and the exit is the nearest beyond the entry depth), the
+// triangleHit == +1 (a tet has exactly one; a hex that is not convex may have two, and the
+// exit is the nearest beyond the entry depth), the
 // segment's depth and scalar come from the exit face's parameters, the integrator takes it,
 // and the walk moves to neighbours[...]. After a boundary exit the walk goes on with the
-// pixel's next entry at or beyond the exit depth. A ray that finds no exit or exceeds
+// pixel's next entry (every entry is walked). A ray that finds no exit or exceeds
 // 2·cells + 64 steps is counted in unresolvedPixels and never loops.
 #pragma once
 #include <algorithm>
@@ -142,24 +142,28 @@ class RayCaster final : public Renderer {
       double zIn = entry->depth;
       double sIn = store.params(cf, CellAdjacency::kNoCell, cellTriangle<kFaces>(mesh, cf / kFaces, cf % kFaces), stats)
                        .scalarAt(p);
-      double zExit;
       for (;;) {
         const std::uint32_t cell = cf / kFaces, in = cf % kFaces;
         std::uint32_t out;
         Tri outTri;
         if constexpr (kFaces == 4) {
-          // Exactly one other face holds p (winding of the perturbed point): after two
-          // misses the third is the exit without a test.
+          // Exactly one other face holds p (winding of the perturbed point) in a valid
+          // mesh; the third is tested too, so that a cell where none does (a folded or
+          // inverted cell) ends the ray as unresolved instead of walking on through it.
           const std::uint32_t* v = mesh.cells.data() + std::size_t(cell) * 4;
           auto tri = [&](std::uint32_t f) { return Tri{v[kTetFaces[f][0]], v[kTetFaces[f][1]], v[kTetFaces[f][2]]}; };
           out = (in + 1) & 3;
           outTri = tri(out);
-          if (!hit(outTri)) {
+          if (hit(outTri) != 1) {
             out = (in + 2) & 3;
             outTri = tri(out);
-            if (!hit(outTri)) {
+            if (hit(outTri) != 1) {
               out = (in + 3) & 3;
               outTri = tri(out);
+              if (hit(outTri) != 1) {
+                resolved = false;
+                break;
+              }
             }
           }
         } else {
@@ -171,7 +175,6 @@ class RayCaster final : public Renderer {
             if (f != in && hit(tris[f]) == 1) backs[backCount++] = f;
           if (backCount == 0) {
             resolved = false;
-            zExit = zIn;
             break;
           }
           out = backs[0];
@@ -198,18 +201,17 @@ class RayCaster final : public Renderer {
         ++stats.segments;
         integrator.segment(std::max(0.0, zOut - zIn), sIn, sOut, px);
         if (integrator.done(px)) return resolved;
-        if (across == CellAdjacency::kNoCell) {
-          zExit = zOut;
-          break;
-        }
+        if (across == CellAdjacency::kNoCell) break;
         if (--stepLimit == 0) return false;
         cf = across;
         zIn = zOut;
         sIn = sOut;
       }
-      // Go on with the next entry at or beyond the exit.
+      // Go on with the pixel's next entry. Every entry is walked: in a valid mesh the walk
+      // from one entry crosses no other entry face, and skipping entries by depth would drop
+      // a part re-entered at the exit depth (an unwelded seam, where the next part's entry is
+      // computed from other vertices and may round a hair in front of the exit).
       ++entry;
-      while (entry != end && entry->depth < zExit) ++entry;
     }
     return resolved;
   }

@@ -97,7 +97,7 @@ class Walker {
       else if (sideY() < 0 && sideZ() > 0) lf = lx, a = y, b = z;
       else {
         if (degenerate) ++counters_.degenerateEvents;
-        break;  // no back face holds p: lost (cannot happen with the exact predicate)
+        break;  // no back face holds p: lost, counted (only an invalid mesh, e.g. a folded cell)
       }
       if (degenerate) ++counters_.degenerateEvents;
       const Face& f = face(c * 4 + std::uint32_t(lf), c, Tri{b, a, d});

@@ -4,12 +4,14 @@
 #include <tuple>
 
 #include "../common/cell_topology.h"
+#include "../common/orientation.h"
 
 namespace umvr::zsweep {
 namespace {
 
-// One cell's triangle before merging: its sorted vertex ids, and whether the cell's outward
-// order is an odd permutation of them.
+// One cell's triangle before merging: its sorted vertex ids, whether the cell's outward
+// order is an odd permutation of them (bit 0), and whether the cell has non-zero volume
+// (bit 1).
 struct CellTriangle {
   std::uint32_t v[3];
   std::uint32_t flipped;
@@ -48,9 +50,10 @@ void FaceTable::build(const Mesh& mesh, CountingResource& memory) {
     Tri tris[12];
     for (std::size_t c = 0; c < mesh.cellCount(); ++c) {
       const int n = cellTriangles(mesh, c, tris);
+      const std::uint32_t solid = mesh.zeroVolumeCells == 0 || cellVolumeSign(mesh, c) != 0 ? 2u : 0u;
       for (int t = 0; t < n; ++t) {
         const Tri s = sortedTri(tris[t]);
-        all.push_back({{s[0], s[1], s[2]}, evenPermutation(tris[t], s) ? 0u : 1u});
+        all.push_back({{s[0], s[1], s[2]}, (evenPermutation(tris[t], s) ? 0u : 1u) | solid});
       }
     }
     scratchPeakBytes_ = capacityBytes(all);
@@ -70,9 +73,11 @@ void FaceTable::build(const Mesh& mesh, CountingResource& memory) {
       while (e < all.size() && all[e].sameFace(all[k])) ++e;
       SweepFace f{{all[k].v[0], all[k].v[1], all[k].v[2]}, 0};
       if (e - k == 1) {
-        f.flags = kFaceBoundary | (all[k].flipped ? kFaceFlipped : 0u);
+        f.flags = kFaceBoundary | ((all[k].flipped & 1u) ? kFaceFlipped : 0u);
         ++boundaryFaces_;
       }
+      for (std::size_t u = k; u < e; ++u)
+        if (all[u].flipped & 2u) f.flags |= (all[u].flipped & 1u) ? kFaceSolidOdd : kFaceSolidEven;
       faces_.push_back(f);
       k = e;
     }

@@ -22,6 +22,10 @@ inline constexpr std::uint32_t kFaceBoundary = 1u;
 // The cell's outward orientation of a boundary face is an odd permutation of `v`: a hit's
 // sign from triangleHit on `v` must be flipped to tell front (entry) from back (exit).
 inline constexpr std::uint32_t kFaceFlipped = 2u;
+// A cell of non-zero volume (exact sign, cellVolumeSign) has this face in the order of `v`
+// (Even) or in the opposite order (Odd). A ray crossing `v` seen counter-clockwise leaves
+// the Even side's cell and enters the Odd side's; seen clockwise, the other way round.
+inline constexpr std::uint32_t kFaceSolidEven = 4u, kFaceSolidOdd = 8u;
 
 class FaceTable {
  public:

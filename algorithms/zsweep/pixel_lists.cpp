@@ -63,8 +63,14 @@ bool PixelLists::flush(double zFlush, const Integrator& integrator, FrameStats& 
       const Unit& f = pool_[front];
       const std::uint32_t n = f.next;
       if (n == kNoUnit) break;
-      const Unit& b = pool_[n];
+      Unit& b = pool_[n];
       if (!(b.depth < zFlush)) break;
+      // Passing, at one depth, from the face that starts a segment to faces of flat cells
+      // only: the segment that follows still starts with the starting face's scalar.
+      if (b.depth == f.depth && (f.role & kUnitStarts) && !(b.role & kUnitStarts)) {
+        b.scalar = f.scalar;
+        b.role |= kUnitStarts;
+      }
       if (l.inside > 0) {
         integrator.segment(std::max(0.0, b.depth - f.depth), f.scalar, b.scalar, px);
         ++segments;

@@ -35,18 +35,24 @@ class PixelLists {
   // Start a frame of `pixels` pixels (reallocating only when the size changes).
   void begin(std::size_t pixels);
 
-  // Insert a unit into pixel p's list at its depth (after units of equal depth).
-  void insert(std::uint32_t p, double depth, double scalar, std::int32_t kind) {
+  // Insert a unit into pixel p's list at its depth. Units of equal depth (coplanar faces of
+  // zero-volume cells) are ordered by tieRank: the unit that ends a segment comes first and the
+  // one that starts the next comes last, so that the segments on either side take their
+  // scalars from their own cells' faces whatever order the faces were projected in.
+  void insert(std::uint32_t p, double depth, double scalar, std::int16_t kind, std::uint16_t role) {
     PixelList& l = lists_[p];
     if (l.flags & kDone) return;
     const std::uint32_t id = pool_.allocate();
     Unit& u = pool_[id];
-    u = {depth, scalar, kNoUnit, kind};
+    u = {depth, scalar, kNoUnit, kind, role};
     ++unitsInserted_;
+    auto notAfter = [&](const Unit& x) {
+      return x.depth < depth || (x.depth == depth && tieRank(x.role) <= tieRank(role));
+    };
     if (l.head == kNoUnit) {
       l.head = l.tail = id;
       l.tailDepthUp = roundUp(depth);
-    } else if (double(l.tailDepthUp) <= depth || pool_[l.tail].depth <= depth) {
+    } else if (double(l.tailDepthUp) < depth || notAfter(pool_[l.tail])) {
       pool_[l.tail].next = id;
       l.tail = id;
       l.tailDepthUp = roundUp(depth);
@@ -55,7 +61,7 @@ class PixelLists {
       // (its depth is at least the sweep depth, which the front's is not).
       std::uint32_t prev = kNoUnit, cur = l.head;
       if (l.flags & kHasFront) prev = cur, cur = pool_[cur].next;
-      while (cur != kNoUnit && pool_[cur].depth <= depth) prev = cur, cur = pool_[cur].next;
+      while (cur != kNoUnit && notAfter(pool_[cur])) prev = cur, cur = pool_[cur].next;
       u.next = cur;
       if (prev == kNoUnit) l.head = id;
       else pool_[prev].next = id;
@@ -86,6 +92,8 @@ class PixelLists {
   std::uint64_t accumBytes() const { return capacityBytes(accum_); }
 
  private:
+  // Among units of one depth: enders first, then units of flat cells only, then starters.
+  static int tieRank(std::uint16_t role) { return (role & kUnitEnds) ? 0 : ((role & kUnitStarts) ? 2 : 1); }
   static float roundUp(double d) {
     float f = float(d);
     return double(f) < d ? std::nextafter(f, INFINITY) : f;

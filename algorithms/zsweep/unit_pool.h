@@ -16,8 +16,15 @@ struct Unit {
   double depth;        // along the view direction
   double scalar;       // interpolated on the face
   std::uint32_t next;  // next unit of the same pixel, deeper (kNoUnit at the tail)
-  std::int32_t kind;   // +1 boundary entry, -1 boundary exit, 0 interior face
+  std::int16_t kind;   // +1 boundary entry, -1 boundary exit, 0 interior face
+  std::uint16_t role;  // kUnitEnds | kUnitStarts: see below
 };
+
+// The ray leaves a cell of positive volume at this unit (the unit ends that cell's segment),
+// and enters one (it starts a segment). A face between a flat cell and nothing or another
+// flat cell has neither role: its scalar never bounds a segment of positive length.
+inline constexpr std::uint16_t kUnitEnds = 1, kUnitStarts = 2;
+static_assert(sizeof(Unit) == 24, "the role shares the kind's former 4 bytes");
 
 inline constexpr std::uint32_t kNoUnit = 0xffffffffu;
 

@@ -102,6 +102,10 @@ void ZSweepRenderer::projectFace(std::uint32_t face, int width, int height, Fram
   const double sLo = std::min({sa, sb, sc}), sHi = std::max({sa, sb, sc});
   const bool boundary = f.flags & zsweep::kFaceBoundary;
   const int orientation = (f.flags & zsweep::kFaceFlipped) ? -1 : 1;
+  // Seen counter-clockwise, the ray leaves the Even side's cell and enters the Odd side's.
+  const bool even = f.flags & zsweep::kFaceSolidEven, odd = f.flags & zsweep::kFaceSolidOdd;
+  const std::uint16_t rolesSeenCcw = std::uint16_t((even ? zsweep::kUnitEnds : 0) | (odd ? zsweep::kUnitStarts : 0));
+  const std::uint16_t rolesSeenCw = std::uint16_t((odd ? zsweep::kUnitEnds : 0) | (even ? zsweep::kUnitStarts : 0));
   ++stats.facesCreated;
   zsweep::PixelLists& pixels = frame_->pixels;
   for (int j = r.j0; j <= r.j1; ++j) {
@@ -110,10 +114,11 @@ void ZSweepRenderer::projectFace(std::uint32_t face, int width, int height, Fram
       const int hit = coverage.hit(p, stats.degenerateEvents);
       if (!hit) continue;
       // An outward boundary triangle seen clockwise (-1) is a front face: the ray enters.
-      const std::int32_t kind = boundary ? (hit * orientation < 0 ? 1 : -1) : 0;
+      const std::int16_t kind = boundary ? (hit * orientation < 0 ? 1 : -1) : 0;
+      const std::uint16_t role = hit > 0 ? rolesSeenCcw : rolesSeenCw;
       const double depth = std::clamp(fp.depthAt(p), zLo, zHi);
       const double scalar = std::clamp(fp.scalarAt(p), sLo, sHi);
-      pixels.insert(std::uint32_t(j) * std::uint32_t(width) + std::uint32_t(i), depth, scalar, kind);
+      pixels.insert(std::uint32_t(j) * std::uint32_t(width) + std::uint32_t(i), depth, scalar, kind, role);
     }
   }
 }
