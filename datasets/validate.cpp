@@ -17,6 +17,7 @@ namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
+using Triangle = Kernel::Triangle_3;
 
 // Corner tets of a VTK hex: each corner with its three edge neighbours, in the order that is
 // positive for an undistorted, positively oriented hex.
@@ -28,6 +29,39 @@ struct FaceUse {
   std::uint32_t cell;
   std::uint32_t opposite;  // tets: the vertex opposite the face; hexes: unused
   bool operator<(const FaceUse& o) const { return std::tie(key, cell) < std::tie(o.key, o.cell); }
+};
+
+// Do two of the hex's triangles that share no vertex intersect? (Exact predicates: touching
+// counts, which an undistorted or mildly non-planar hex never does.)
+bool hexSelfIntersects(const Mesh& mesh, const std::vector<Point>& pts, std::size_t c) {
+  Tri tris[12];
+  cellTriangles(mesh, c, tris);
+  for (int a = 0; a < 12; ++a)
+    for (int b = a + 1; b < 12; ++b) {
+      const Tri &s = tris[a], &t = tris[b];
+      bool shared = false;
+      for (std::uint32_t x : s)
+        for (std::uint32_t y : t) shared |= x == y || mesh.points[x] == mesh.points[y];
+      if (shared) continue;
+      if (CGAL::do_intersect(Triangle(pts[s[0]], pts[s[1]], pts[s[2]]), Triangle(pts[t[0]], pts[t[1]], pts[t[2]])))
+        return true;
+    }
+  return false;
+}
+
+// A boundary tet face keyed by its positions (sorted), for matching the two sides of a seam.
+struct SeamFace {
+  std::array<Vec3, 3> at;
+  std::uint32_t cell, opposite;
+  bool boundary;
+  bool operator<(const SeamFace& o) const {
+    for (int k = 0; k < 3; ++k) {
+      if (std::tie(at[k].x, at[k].y, at[k].z) != std::tie(o.at[k].x, o.at[k].y, o.at[k].z))
+        return std::tie(at[k].x, at[k].y, at[k].z) < std::tie(o.at[k].x, o.at[k].y, o.at[k].z);
+    }
+    return cell < o.cell;
+  }
+  bool samePlace(const SeamFace& o) const { return at == o.at; }
 };
 
 }  // namespace
@@ -68,6 +102,9 @@ ValidationReport validateMesh(const Mesh& mesh) {
       ++r.invertedCells;
     } else if (zero) {
       ++r.zeroVolumeCells;
+    } else if (!tet && hexSelfIntersects(mesh, pts, c)) {
+      if (r.firstSelfIntersectingCell < 0) r.firstSelfIntersectingCell = static_cast<long long>(c);
+      ++r.selfIntersectingCells;
     }
   }
   r.unusedVertices = std::size_t(std::count(used.begin(), used.end(), 0));
@@ -84,6 +121,7 @@ ValidationReport validateMesh(const Mesh& mesh) {
   }
   std::sort(uses.begin(), uses.end());
   std::vector<std::uint64_t> boundaryEdges;
+  std::vector<SeamFace> seamFaces;
   auto edgeKey = [](std::uint32_t a, std::uint32_t b) {
     if (a > b) std::swap(a, b);
     return (std::uint64_t(a) << 32) | b;
@@ -92,6 +130,17 @@ ValidationReport validateMesh(const Mesh& mesh) {
     std::size_t j = i + 1;
     while (j < uses.size() && uses[j].key == uses[i].key) ++j;
     const Tri& k = uses[i].key;
+    // A zero-volume cell's faces may lie on anything (collapsed grid points): only cells
+    // with volume on the face's side take part in the seam check.
+    if (tet)
+      for (std::size_t u = i; u < j; ++u) {
+        if (CGAL::orientation(pts[k[0]], pts[k[1]], pts[k[2]], pts[uses[u].opposite]) == CGAL::ZERO) continue;
+        SeamFace f{{mesh.points[k[0]], mesh.points[k[1]], mesh.points[k[2]]}, uses[u].cell, uses[u].opposite, j - i == 1};
+        std::sort(f.at.begin(), f.at.end(), [](const Vec3& p, const Vec3& q) {
+          return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
+        });
+        seamFaces.push_back(f);
+      }
     if (j - i == 1) {
       ++r.boundaryFaces;
       boundaryEdges.push_back(edgeKey(k[0], k[1]));
@@ -111,6 +160,28 @@ ValidationReport validateMesh(const Mesh& mesh) {
         r.foldedFaceCells.push_back(uses[i].cell);
         r.foldedFaceCells.push_back(uses[i + 1].cell);
       }
+    }
+    i = j;
+  }
+  // Faces at the same three positions but not the same ids (an unwelded seam): at most two
+  // cells may meet there, on opposite sides; a third, or a second on the same side, overlaps.
+  std::sort(seamFaces.begin(), seamFaces.end());
+  for (std::size_t i = 0; i < seamFaces.size();) {
+    std::size_t j = i + 1;
+    while (j < seamFaces.size() && seamFaces[j].samePlace(seamFaces[i])) ++j;
+    bool seam = false;
+    for (std::size_t u = i; u < j; ++u) seam |= seamFaces[u].boundary;
+    const SeamFace& f = seamFaces[i];
+    bool overlap = seam && j - i > 2;
+    if (seam && j - i == 2) {
+      const Point a(f.at[0].x, f.at[0].y, f.at[0].z), b(f.at[1].x, f.at[1].y, f.at[1].z),
+          c(f.at[2].x, f.at[2].y, f.at[2].z);
+      const auto s0 = CGAL::orientation(a, b, c, pts[f.opposite]);
+      overlap = s0 != CGAL::ZERO && s0 == CGAL::orientation(a, b, c, pts[seamFaces[i + 1].opposite]);
+    }
+    if (overlap) {
+      if (r.firstOverlappingSeamCell < 0) r.firstOverlappingSeamCell = f.cell;
+      ++r.overlappingSeamFaces;
     }
     i = j;
   }
@@ -155,6 +226,10 @@ std::string ValidationReport::text() const {
   line("non-manifold faces", nonManifoldFaces, "a triangle of three or more cells");
   if (firstNonManifoldFaceCell >= 0) o << "    first non-manifold face in cell: " << firstNonManifoldFaceCell << "\n";
   line("open boundary edges", openBoundaryEdges, "boundary is not closed");
+  line("self-intersecting cells", selfIntersectingCells, "two triangles of a hex cross: a twisted hex");
+  if (firstSelfIntersectingCell >= 0) o << "    first self-intersecting cell: " << firstSelfIntersectingCell << "\n";
+  line("overlapping seam faces", overlappingSeamFaces, "faces at one place, other ids: the cells overlap");
+  if (firstOverlappingSeamCell >= 0) o << "    first overlapping seam face in cell: " << firstOverlappingSeamCell << "\n";
   o << "warnings:\n";
   line("zero-volume cells", zeroVolumeCells, "kept, as the design requires");
   line("non-manifold boundary edges", nonManifoldBoundaryEdges, "four or more boundary triangles meet");

@@ -12,6 +12,8 @@ nlohmann::json toJson(const ValidationReport& r) {
           {"foldedFaces", r.foldedFaces},
           {"foldedFaceCells", r.foldedFaceCells},
           {"nonManifoldFaces", r.nonManifoldFaces},
+          {"selfIntersectingCells", r.selfIntersectingCells},
+          {"overlappingSeamFaces", r.overlappingSeamFaces},
           {"boundaryFaces", r.boundaryFaces},
           {"openBoundaryEdges", r.openBoundaryEdges},
           {"nonManifoldBoundaryEdges", r.nonManifoldBoundaryEdges},

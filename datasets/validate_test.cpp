@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../algorithms/common/synthetic.h"
 
 namespace umvr {
@@ -81,6 +83,52 @@ TEST(Validate, ExactSignsOnNearlyFlatTets) {
   const ValidationReport r = validateMesh(m);
   EXPECT_EQ(r.invertedCells, 0u);
   EXPECT_EQ(r.zeroVolumeCells, 0u);
+}
+
+// A unit hex whose top quad is turned by 120° about the vertical axis: every corner tet
+// stays positive (orientation alone passes it), but its side quads cross each other.
+TEST(Validate, CatchesATwistedHex) {
+  GridSpec s;
+  s.nx = s.ny = s.nz = 1;
+  s.split = GridSplit::Hex;
+  Mesh m = makeGrid(s);
+  const ValidationReport straight = validateMesh(m);
+  EXPECT_TRUE(straight.valid()) << straight.text();
+  const double turn = 2.0943951023931953;  // 120°
+  for (Vec3& p : m.points) {
+    if (p.z < 0.5) continue;
+    const double x = p.x - 0.5, y = p.y - 0.5;
+    p.x = 0.5 + x * std::cos(turn) - y * std::sin(turn);
+    p.y = 0.5 + x * std::sin(turn) + y * std::cos(turn);
+  }
+  const ValidationReport r = validateMesh(m);
+  EXPECT_EQ(r.invertedCells, 0u) << r.text();
+  EXPECT_EQ(r.selfIntersectingCells, 1u) << r.text();
+  EXPECT_EQ(r.firstSelfIntersectingCell, 0);
+  EXPECT_FALSE(r.valid());
+  // The non-planar hexes of the hard scenes are not twisted.
+  const ValidationReport mild = validateMesh(makeShape("cavity", 4, GridSplit::Hex));
+  EXPECT_EQ(mild.selfIntersectingCells, 0u);
+}
+
+// A 1e-12 sliver given its own copies of a face's three vertices, lying inside tet 0 on
+// the face it shares with tet 1: three cells at one triangle's positions, which only the
+// seam check (positions, not ids) sees.
+TEST(Validate, CatchesASliverOverlappingAcrossAnUnweldedFace) {
+  Mesh m = twoTets();
+  m.points.insert(m.points.end(), {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, 1e-12}});
+  m.scalars.resize(m.points.size(), 0.0);
+  m.cells.insert(m.cells.end(), {5, 6, 7, 8});  // on tet 0's side of face (0,1,2)
+  const ValidationReport r = validateMesh(m);
+  EXPECT_EQ(r.invertedCells, 0u) << r.text();
+  EXPECT_EQ(r.foldedFaces, 0u) << r.text();
+  EXPECT_EQ(r.overlappingSeamFaces, 1u) << r.text();
+  EXPECT_FALSE(r.valid());
+  // Without tet 1, the sliver turned to the other side of the face is a cap: a valid seam.
+  m.points[8] = {0.2, 0.2, -1e-12};
+  m.cells = {0, 1, 2, 3, 5, 7, 6, 8};
+  const ValidationReport seam = validateMesh(m);
+  EXPECT_EQ(seam.overlappingSeamFaces, 0u) << seam.text();
 }
 
 }  // namespace
