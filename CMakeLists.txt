@@ -41,6 +41,8 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
+# Optional: reads .vtu files (algorithms/common/vtu_module.cpp).
+find_package(VTK 9 QUIET COMPONENTS CommonCore CommonDataModel IOXML)
 include(GoogleTest)
 enable_testing()
 

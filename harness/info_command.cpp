@@ -38,6 +38,8 @@ void addInfoCommand(CLI::App& root, CommandList& commands) {
     if (args->json) {
       nlohmann::json j = toJson(i);
       j["mesh"] = mesh.label;
+      j["cellNote"] = mesh.cellNote;
+      j["scalarNote"] = mesh.scalarNote;
       if (check) j["validation"] = toJson(*check);
       std::cout << j.dump(2) << "\n";
       return status;
@@ -54,6 +56,8 @@ void addInfoCommand(CLI::App& root, CommandList& commands) {
               << i.bounds.hi.x << " " << i.bounds.hi.y << " " << i.bounds.hi.z << "\n"
               << "scalar range     " << i.scalarMin << " .. " << i.scalarMax << "\n"
               << "bytes            " << i.meshBytes << "\n";
+    if (!mesh.cellNote.empty()) std::cout << "cells            " << mesh.cellNote << "\n";
+    if (!mesh.scalarNote.empty()) std::cout << "scalar           " << mesh.scalarNote << "\n";
     if (check) std::cout << "validation       " << check->text();
     return status;
   });

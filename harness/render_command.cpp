@@ -51,6 +51,8 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
     if (!args->stats.empty()) {
       nlohmann::json j = {{"algorithm", args->algorithm},
                           {"mesh", mesh.label},
+                          {"cellNote", mesh.cellNote},
+                          {"scalarNote", mesh.scalarNote},
                           {"size", {view.imageWidth, view.imageHeight}},
                           {"integrator", integratorName(integrator.kind())},
                           {"threads", args->threads},

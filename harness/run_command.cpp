@@ -45,6 +45,8 @@ nlohmann::json meshJson(const Mesh& mesh) {
           {"cells", mesh.cellCount()},
           {"cellType", mesh.cellType == CellType::Tet ? "tet" : "hex"},
           {"zeroVolumeCells", mesh.zeroVolumeCells},
+          {"cellNote", mesh.cellNote},
+          {"scalarNote", mesh.scalarNote},
           {"meshBytes", mesh.bytes()}};
 }
 

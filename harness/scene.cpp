@@ -32,9 +32,9 @@ Vec3 parseVec(const std::string& text, const std::string& option) {
 }  // namespace
 
 void addMeshOptions(CLI::App& app, SceneArgs& a) {
-  app.add_option("--mesh", a.mesh, "Mesh file (.off, .vtk, .node/.ele, PLOT3D xyz with --q) or builtin:NAME")->required();
+  app.add_option("--mesh", a.mesh, "Mesh file (.off, .vtk, .vtu, .node/.ele, PLOT3D xyz with --q) or builtin:NAME")->required();
   app.add_option("--q", a.qFile, "PLOT3D solution (Q) file; makes --mesh a PLOT3D XYZ grid");
-  app.add_option("--scalar", a.scalar, "VTK point array, or PLOT3D density|velocity|q0..q4");
+  app.add_option("--scalar", a.scalar, "VTK point or cell array (.vtu: vectors give their magnitude, cell data a volume-weighted vertex average), or PLOT3D density|velocity|q0..q4");
   app.add_option("--split", a.split, "PLOT3D cells: 5 (5 tets per hex, default) or hex");
 }
 

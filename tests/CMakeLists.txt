@@ -1,8 +1,16 @@
 # Cross-algorithm tests: agreement, degeneracy, memory, CLI.
 file(GLOB CROSS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM CROSS_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.cpp)
+# The .vtu tests write their files with VTK's own writer.
+list(REMOVE_ITEM CROSS_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/vtu_test.cpp)
+if(VTK_FOUND)
+  list(APPEND CROSS_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/vtu_test.cpp)
+endif()
 if(CROSS_TESTS)
   umvr_test(cross_test SOURCES ${CROSS_TESTS} LIBS umvr_algorithms)
+  if(VTK_FOUND)
+    target_link_libraries(cross_test PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+  endif()
 endif()
 
 # The bad-input corpus (tests/data/bad) and the CLI's handling of bad files and options; it

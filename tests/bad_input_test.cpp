@@ -49,6 +49,7 @@ void loadCase(const std::string& name) {
   auto has = [&](const std::string& ext) { return fs::exists(base.string() + ext); };
   if (has(".off")) loadOff(base.string() + ".off");
   else if (has(".vtk")) loadVtk(base.string() + ".vtk", "");
+  else if (has(".vtu")) loadVtu(base.string() + ".vtu", "");
   else if (has(".node") || has(".ele")) loadTetgen(base.string() + ".node");
   else if (has(".xyz.bin")) loadPlot3d(base.string() + ".xyz.bin", base.string() + ".q.bin", "density", PlotSplit::Tet5);
   else if (has(".tf")) TransferFunction::load(base.string() + ".tf");
@@ -151,7 +152,7 @@ TEST_F(Cli, GoodRenderWritesTheImage) {
 }
 
 TEST_F(Cli, BadMeshFiles) {
-  for (const char* f : {"off_truncated.off", "vtk_binary_truncated.vtk"})
+  for (const char* f : {"off_truncated.off", "vtk_binary_truncated.vtk", "vtu_truncated.vtu", "vtu_flat_hex.vtu"})
     expectRejected({"render", "--algorithm", "reference", "--mesh", bad(f), "--size", "8x8", "--out", out_}, f);
   for (const char* f : {"vtk_cell_type_5.vtk", "off_absurd_count.off"}) expectRejected({"info", bad(f)}, f);
   expectRejected({"render", "--algorithm", "reference", "--mesh", bad("p3d_q_trailing_garbage.xyz.bin"), "--q",

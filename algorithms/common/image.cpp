@@ -1,7 +1,5 @@
 #include "image.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,9 +8,17 @@
 #include <unistd.h>
 
 #include "error.h"
+#include "image_module.h"
+#include "module_loader.h"
 
 namespace umvr {
 namespace {
+
+// OpenImageIO is loaded on the first image written or read (image_module.h).
+const ImageIoModule& imageIo(const std::string& path) {
+  static const auto* io = static_cast<const ImageIoModule*>(moduleSymbol("umvr_image_io", kImageIoSymbol, path));
+  return *io;
+}
 
 std::string extensionOf(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -85,9 +91,8 @@ void Image::writePfm(const std::string& tmp, const std::string& path) const {
 
 void Image::writeOiio(const std::string& tmpName, const std::string& path, const std::string& ext) const {
   const std::filesystem::path tmp(tmpName);
-  auto out = OIIO::ImageOutput::create(tmp.string());
-  if (!out) throw InputError(path + ": cannot create an image writer: " + OIIO::geterror());
-  bool ok = false;
+  const ImageIoModule& io = imageIo(path);
+  std::string why;
   if (ext == ".png") {
     // 8-bit straight alpha: un-premultiply, clamp, round.
     std::vector<unsigned char> px(rgba_.size());
@@ -99,16 +104,11 @@ void Image::writeOiio(const std::string& tmpName, const std::string& path, const
       }
       px[p + 3] = (unsigned char)std::lround(std::clamp(a, 0.0f, 1.0f) * 255.0f);
     }
-    OIIO::ImageSpec spec(width_, height_, 4, OIIO::TypeDesc::UINT8);
-    ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, px.data()) && out->close();
+    why = io.write(tmp.string(), width_, height_, px.data(), true, {});
   } else {
-    OIIO::ImageSpec spec(width_, height_, 4, OIIO::TypeDesc::FLOAT);
-    spec.attribute("oiio:UnassociatedAlpha", 0);
-    ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, rgba_.data()) && out->close();
+    why = io.write(tmp.string(), width_, height_, rgba_.data(), false, {{"oiio:UnassociatedAlpha", 0}});
   }
-  if (!ok) {
-    const std::string why = out->geterror();
-    out.reset();
+  if (!why.empty()) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
     throw InputError(path + ": cannot write image: " + why);
@@ -116,13 +116,10 @@ void Image::writeOiio(const std::string& tmpName, const std::string& path, const
 }
 
 Image Image::read(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw InputError(path + ": cannot read image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  const int w = spec.width, h = spec.height, nc = spec.nchannels;
-  std::vector<float> px(std::size_t(w) * h * nc);
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, px.data()))
-    throw InputError(path + ": cannot read image: " + in->geterror());
+  int w = 0, h = 0, nc = 0;
+  std::vector<float> px;
+  const std::string why = imageIo(path).read(path, w, h, nc, px);
+  if (!why.empty()) throw InputError(path + ": cannot read image: " + why);
   Image img(w, h);
   for (std::size_t i = 0, n = std::size_t(w) * h; i < n; ++i) {
     for (int c = 0; c < 4; ++c) {

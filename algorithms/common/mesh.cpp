@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cell_split.h"
 #include "error.h"
 
 namespace umvr {
@@ -62,6 +63,7 @@ void finalizeMesh(Mesh& mesh, const std::string& source) {
         throw inputError(source, 0, "cell " + std::to_string(c) + " refers to vertex " +
                                         std::to_string(mesh.cell(c)[k]) + " but there are only " +
                                         std::to_string(n) + " vertices");
+  checkDistinctIds(mesh, source);
   mesh.zeroVolumeCells = 0;
   mesh.reorientedCells = 0;
   for (std::size_t c = 0; c < mesh.cellCount(); ++c) {

@@ -26,6 +26,8 @@ struct Mesh {
   std::size_t zeroVolumeCells = 0;   // set by finalizeMesh
   std::size_t reorientedCells = 0;   // set by finalizeMesh
   std::string label;                 // file name or generator description
+  std::string cellNote;    // how the file's cells became these (cell_split.h); "" when as read
+  std::string scalarNote;  // which array is the scalar and how it was made; "" for the default
 
   int stride() const { return verticesPerCell(cellType); }
   std::size_t cellCount() const { return cells.size() / std::size_t(stride()); }

@@ -43,10 +43,11 @@ Mesh loadMesh(const std::string& path, const LoadOptions& o) {
   if (!std::filesystem::exists(path)) throw inputError(path, 0, "no such file");
   if (e == ".off") return loadOff(path);
   if (e == ".vtk") return loadVtk(path, o.scalar);
+  if (e == ".vtu") return loadVtu(path, o.scalar);
   if (e == ".node" || e == ".ele") return loadTetgen(path);
   if (e == ".bin" || e == ".xyz" || e == ".x")
     throw inputError(path, 0, "looks like a PLOT3D grid: give its solution file with --q QFILE");
-  throw inputError(path, 0, "unknown mesh format '" + e + "' (.off, .vtk, .node/.ele, PLOT3D with --q)");
+  throw inputError(path, 0, "unknown mesh format '" + e + "' (.off, .vtk, .vtu, .node/.ele, PLOT3D with --q)");
 }
 
 Mesh loadOff(const std::string& path) { return parseOff(io::readWholeFile(path), path); }

@@ -27,9 +27,15 @@ Mesh loadMesh(const std::string& path, const LoadOptions& options = {});
 // leading "OFF" keyword), nverts lines "x y z s", ntets lines of four 0-based indices.
 Mesh loadOff(const std::string& path);
 // Legacy VTK UNSTRUCTURED_GRID, ASCII or BINARY (big-endian), versions 2.0 to 5.1, cell
-// types 10 or 12 (one type per mesh). The scalar is the point array (SCALARS or FIELD)
+// types 10, 12, 13, 14 in any mix (cell_split.h). The scalar is the point array (SCALARS or FIELD)
 // named `scalarName`, or the first one-component point array when it is empty.
 Mesh loadVtk(const std::string& path, const std::string& scalarName);
+// VTK XML unstructured grid (.vtu: ascii, binary, appended, zlib) through VTK's own reader,
+// in a module loaded on first use (vtu_module.h); cells as for loadVtk. The scalar is the
+// point or cell array named `scalarName`, or the first point array (then the first cell
+// array) when it is empty; vectors give their magnitude, cell data its volume-weighted
+// average over the cells around each vertex (mesh.scalarNote says which and how).
+Mesh loadVtu(const std::string& path, const std::string& scalarName);
 // TetGen .node/.ele pair (path of either); the first node attribute is the scalar (0 when
 // there is none); numbering starts at the .node file's first index (0 or 1).
 Mesh loadTetgen(const std::string& path);

@@ -1,5 +1,6 @@
 // PLOT3D single-grid files as the NASA NAS datasets (Blunt Fin, LOx Post) are stored:
-// big-endian, float32, 3-D, no grid-count header and no Fortran record markers.
+// big-endian, float32, 3-D, no grid-count header and no Fortran record markers (refused
+// with a message that says so).
 //   XYZ: int32 ni nj nk, float X[N], Y[N], Z[N] (i fastest), optionally int32 IBLANK[N];
 //        which one is decided by the size (12 + 12N or 12 + 16N bytes).
 //   Q:   int32 ni nj nk, float fsmach alpha re time, float Q[5][N] (density, x/y/z momentum,
@@ -24,6 +25,22 @@ std::string offsetText(std::size_t at) { return "byte offset " + std::to_string(
 std::uint64_t readDims(std::string_view b, const std::string& src, std::int32_t dims[3]) {
   if (b.empty()) throw inputError(src, 0, "empty file");
   if (b.size() < 12) throw inputError(src, 0, "truncated: " + std::to_string(b.size()) + " bytes, the header ni nj nk needs 12");
+  // Fortran unformatted files put each record between two copies of its byte length: 12
+  // around "ni nj nk", or 4 around a grid count. Say so instead of misreading the length.
+  for (const bool big : {true, false}) {
+    auto word = [&](std::size_t at) {
+      std::uint32_t w = 0;
+      for (int k = 0; k < 4; ++k)
+        w |= std::uint32_t(static_cast<unsigned char>(b[at + std::size_t(k)])) << (big ? 8 * (3 - k) : 8 * k);
+      return w;
+    };
+    const std::uint32_t first = word(0);
+    if ((first == 4 || first == 12) && b.size() >= 8 + first && word(4 + first) == first)
+      throw inputError(src, 0, "the file has Fortran record markers (the record length " + std::to_string(first) +
+                                   " before and after the " + (first == 4 ? "grid count" : "header ni nj nk") +
+                                   "); only plain binary PLOT3D without markers is read: write it with "
+                                   "access='stream' or strip the 4-byte markers");
+  }
   static const char* kAxis[3] = {"ni", "nj", "nk"};
   std::uint64_t n = 1;
   for (int a = 0; a < 3; ++a) {

@@ -223,7 +223,8 @@ TEST_F(MeshIo, VtkRejectsUnsupportedCells) {
   std::string mixed = kVtkHead + "POINTS 8 double\n";
   for (const Vec3& p : hex.points) mixed += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
   mixed += "CELLS 2 14\n4 0 1 2 4\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 2\n10\n12\nPOINT_DATA 8\nSCALARS s float\n0 1 2 3 4 5 6 7\n";
-  expectInputError([&] { loadVtk(write("mixed.vtk", mixed), ""); }, "mixes tetrahedra and hexahedra");
+  // A mix of kinds is split into tets (cell_split.h): the hex into 6, the tet kept.
+  EXPECT_EQ(loadVtk(write("mixed.vtk", mixed), "").cellCount(), 7u);
   expectInputError([&] { loadVtk(write("nos.vtk", kVtkHead + kVtkTet), ""); }, "no 1-component point array");
   expectInputError([&] { loadVtk(write("poly.vtk", "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\n"), ""); },
                    "POLYDATA");

@@ -1,6 +1,6 @@
 // Legacy VTK UNSTRUCTURED_GRID (file format versions 2.0 to 5.1), ASCII or BINARY. BINARY
-// data is big-endian and follows the keyword line's newline. Only cell types 10 (tetra)
-// and 12 (hexahedron) are accepted, one type per file, because a Mesh has one cell type.
+// data is big-endian and follows the keyword line's newline. Cell types 10 (tetra), 12
+// (hexahedron), 13 (wedge) and 14 (pyramid), in any mix, go through assembleCells.
 // Point arrays come from SCALARS and FIELD sections under POINT_DATA; every other section
 // is read over (and so still validated) and dropped.
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "cell_split.h"
 #include "error.h"
 #include "mesh_io.h"
 #include "text_reader.h"
@@ -218,19 +219,16 @@ void VtkParser::cellTypes() {
   if (n != cellSizes_.size())
     r_.fail("CELL_TYPES " + std::to_string(n) + " does not match the " + std::to_string(cellSizes_.size()) + " CELLS");
   types_.reserve(n);
-  std::optional<CellType> kind;
   values(n, "int", "cell type", [&](std::uint64_t i, double v) {
     const std::string cell = "cell " + std::to_string(i);
-    if (v != 10 && v != 12)
+    const int ids = v == 10 ? 4 : v == 12 ? 8 : v == 13 ? 6 : v == 14 ? 5 : 0;
+    if (ids == 0)
       r_.fail(cell + " has VTK type " + std::to_string(std::int64_t(v)) +
-              "; only 10 (tetra) and 12 (hexahedron) are supported");
-    const CellType t = v == 10 ? CellType::Tet : CellType::Hex;
-    if (kind && *kind != t) r_.fail(cell + ": the file mixes tetrahedra and hexahedra; a mesh has one cell type");
-    kind = t;
-    if (cellSizes_[i] != std::uint32_t(verticesPerCell(t)))
+              "; supported: 10 (tetra), 12 (hexahedron), 13 (wedge), 14 (pyramid)");
+    if (cellSizes_[i] != std::uint32_t(ids))
       r_.fail(cell + " has type " + std::to_string(int(v)) + " but " + std::to_string(cellSizes_[i]) + " vertices");
+    types_.push_back(std::uint8_t(v));
   });
-  m_.cellType = *kind;
   haveTypes_ = true;
 }
 
@@ -428,6 +426,12 @@ Mesh VtkParser::parse() {
     }
     throw inputError(src, 0, "no 1-component point array (SCALARS or FIELD under POINT_DATA) to use as the scalar");
   }
+  CellList cells;
+  cells.types = std::move(types_);
+  cells.offsets.reserve(cellSizes_.size() + 1);
+  for (std::uint32_t size : cellSizes_) cells.offsets.push_back(cells.offsets.back() + size);
+  cells.ids = std::move(m_.cells);
+  assembleCells(m_, cells, r_.source());
   finalizeMesh(m_, r_.source());
   m_.label = r_.source();
   return std::move(m_);
