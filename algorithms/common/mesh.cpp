@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cell_topology.h"
+#include "cell_split.h"
 #include "error.h"
 #include "orientation.h"
 
@@ -61,6 +62,7 @@ void finalizeMesh(Mesh& mesh, const std::string& source) {
         throw inputError(source, 0, "cell " + std::to_string(c) + " refers to vertex " +
                                         std::to_string(mesh.cell(c)[k]) + " but there are only " +
                                         std::to_string(n) + " vertices");
+  checkDistinctIds(mesh, source);
   mesh.zeroVolumeCells = 0;
   mesh.reorientedCells = 0;
   for (std::size_t c = 0; c < mesh.cellCount(); ++c) {
