@@ -2,10 +2,12 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -33,7 +35,26 @@ std::string lastLine(const std::string& text) {
   return nl == std::string::npos ? s : s.substr(nl + 1);
 }
 
+std::atomic<int> gInterrupt{0};
+
+void onInterrupt(int sig) { gInterrupt.store(sig); }
+
 }  // namespace
+
+void catchInterrupts() {
+  struct sigaction sa{};
+  sa.sa_handler = onInterrupt;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
+}
+
+int interruptSignal() { return gInterrupt.load(); }
+
+bool ChildResult::outOfMemory() const {
+  for (const char* s : {"out of memory", "bad_alloc", "Resource temporarily unavailable", "Cannot allocate memory"})
+    if (outputTail.find(s) != std::string::npos) return true;
+  return false;
+}
 
 std::string ChildResult::failureReason(const ChildLimits& limits) const {
   if (!started) return "could not start: " + error;
@@ -42,18 +63,27 @@ std::string ChildResult::failureReason(const ChildLimits& limits) const {
     s << "timed out after " << limits.timeLimitSeconds << " s (killed)";
     return s.str();
   }
+  if (interrupted)
+    return "interrupted: the matrix caught signal " + std::to_string(interruptSignal) + " (" +
+           strsignal(interruptSignal) + ") and ended the cell";
   const std::string line = lastLine(outputTail);
-  const bool oom = line.find("out of memory") != std::string::npos || line.find("bad_alloc") != std::string::npos;
+  std::string s;
   if (!exited) {
-    std::string s = "killed by signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
-    if (signal == SIGKILL && limits.memoryLimitBytes) s += ", possibly out of memory";
-    return line.empty() ? s : s + ": " + line;
+    s = "killed by signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
+  } else {
+    if (exitCode == 0) return "";
+    s = "exit status " + std::to_string(exitCode);
   }
-  if (exitCode == 0) return "";
-  std::string s = "exit status " + std::to_string(exitCode);
-  if (oom && limits.memoryLimitBytes)
-    s += " (out of memory under the limit of " + std::to_string(limits.memoryLimitBytes) + " B)";
-  return line.empty() ? s : s + ": " + line;
+  if (!line.empty()) s += ": " + line;
+  if (limits.memoryLimitBytes) {
+    const std::string limit = "the memory limit of " + std::to_string(limits.memoryLimitBytes) + " B";
+    // Under RLIMIT_AS an allocation fails: bad_alloc, a thread without a stack (abort in a
+    // library's initialiser), or a crash of code that did not check.
+    if (outOfMemory()) return "out of memory under " + limit + " (" + s + ")";
+    if (!exited && (signal == SIGSEGV || signal == SIGABRT || signal == SIGKILL || signal == SIGBUS))
+      return s + "; possibly out of memory under " + limit;
+  }
+  return s;
 }
 
 ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& limits, const std::string& logPath) {
@@ -68,6 +98,7 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
     return r;
   }
   const auto t0 = Clock::now();
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     r.error = std::string("fork: ") + std::strerror(errno);
@@ -75,7 +106,14 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
     return r;
   }
   if (pid == 0) {
-    // Child: only async-signal-safe calls until exec.
+    // Child: only async-signal-safe calls until exec. Lead a process group of its own (so a
+    // time-out or an interrupt reaches valgrind and any grandchild) and die with the parent.
+    setpgid(0, 0);
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(126);  // the parent died before prctl
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    signal(SIGHUP, SIG_DFL);
     dup2(logFd, STDOUT_FILENO);
     dup2(logFd, STDERR_FILENO);
     const int devNull = open("/dev/null", O_RDONLY);
@@ -90,9 +128,11 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
     _exit(127);
   }
   close(logFd);
+  setpgid(pid, pid);  // also here, so that no kill below can come before the child's own call
   r.started = true;
   int status = 0;
   rusage usage{};
+  Clock::time_point interruptedAt;
   for (;;) {
     const pid_t w = wait4(pid, &status, WNOHANG, &usage);
     if (w == pid) break;
@@ -104,10 +144,19 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     if (limits.timeLimitSeconds > 0 && elapsed > limits.timeLimitSeconds && !r.timedOut) {
       r.timedOut = true;
-      kill(pid, SIGKILL);
+      kill(-pid, SIGKILL);
+    }
+    if (const int sig = gInterrupt.load(); sig && !r.interrupted) {
+      r.interrupted = true;
+      r.interruptSignal = sig;
+      interruptedAt = Clock::now();
+      kill(-pid, SIGTERM);
+    } else if (r.interrupted && Clock::now() - interruptedAt > std::chrono::seconds(2)) {
+      kill(-pid, SIGKILL);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(elapsed < 1 ? 2 : 20));
   }
+  kill(-pid, SIGKILL);  // whatever of its group is left (a background grandchild)
   r.wallSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
   r.peakRssBytes = std::uint64_t(usage.ru_maxrss) * 1024;  // Linux reports KiB
   if (WIFEXITED(status)) {

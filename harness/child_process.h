@@ -1,5 +1,7 @@
 // One child process with limits, measured from the parent (DESIGN.md §5): peak RSS comes from
-// wait4's ru_maxrss, never from inside a long-lived process.
+// wait4's ru_maxrss, never from inside a long-lived process. The child leads its own process
+// group, which is killed as a whole on a time-out and after the child ends, and it dies with
+// the parent (PR_SET_PDEATHSIG), so that no valgrind or grandchild outlives the matrix.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -18,19 +20,28 @@ struct ChildResult {
   int exitCode = -1;
   int signal = 0;          // the signal that ended it, when !exited
   bool timedOut = false;
+  bool interrupted = false;  // the parent caught `interruptSignal` and ended the child
   std::uint64_t peakRssBytes = 0;  // ru_maxrss of the child (and children it waited for)
   double wallSeconds = 0;
   std::string outputTail;  // last lines of stdout+stderr
   std::string error;       // why it could not start
 
   bool ok() const { return exited && exitCode == 0; }
+  int interruptSignal = 0;
   // One line: "exit status 2: <last stderr line>", "killed by signal 11 (Segmentation fault)",
-  // "timed out after 5 s", ...
+  // "timed out after 5 s", "out of memory under the limit of N B (...)", ...
   std::string failureReason(const ChildLimits& limits) const;
+  // The child's output says it ran out of memory (bad_alloc, a thread without a stack, ...).
+  bool outOfMemory() const;
 };
 
 // Run `argv[0]` with `argv` (execv, no shell); stdout and stderr go to `logPath` (kept).
 ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& limits, const std::string& logPath);
+
+// Catch SIGINT, SIGTERM and SIGHUP from now on: a running child's group then gets SIGTERM (and
+// SIGKILL two seconds later), its result says interrupted, and interruptSignal() says which.
+void catchInterrupts();
+int interruptSignal();
 
 // The running executable (for re-running ourselves as the child).
 std::string selfExecutable();

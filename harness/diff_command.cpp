@@ -1,11 +1,15 @@
 // umvr diff A B: how far two float images are apart (max, mean and RMS absolute error, PSNR,
 // pixels over thresholds), optionally as a log-scaled false-colour heatmap. The accuracy
 // reports (make check-images, speed-vs-error, robustness) read its --json output.
+// Exit status as idiff's: 0 the largest difference is within --warn, 1 within --fail (a
+// warning), 2 beyond --fail (and 2, with a message on stderr, when the images cannot be
+// compared). Both default to 0: any difference fails.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include "../algorithms/common/atomic_file.h"
 #include "../algorithms/common/error.h"
 #include "../algorithms/common/image.h"
 #include "commands.h"
@@ -63,6 +67,7 @@ void addDiffCommand(CLI::App& root, CommandList& commands) {
     std::string a, b, heatmap;
     std::vector<double> thresholds;
     double heatmapMin = 1e-8;
+    double warn = 0, fail = 0;
     bool json = false;
   };
   auto args = std::make_shared<Args>();
@@ -77,9 +82,18 @@ void addDiffCommand(CLI::App& root, CommandList& commands) {
       ->check(CLI::Range(1e-300, 0.5))
       ->capture_default_str();
   app->add_flag("--json", args->json, "Print the statistics as one JSON object");
-  commands.emplace_back(app, [args]() {
+  CLI::Option* failOption =
+      app->add_option("--fail", args->fail, "Exit 2 when the largest channel difference exceeds T (default 0)")
+          ->check(CLI::NonNegativeNumber);
+  app->add_option("--warn", args->warn, "Exit 1 when it exceeds T but not --fail (default 0; at most --fail)")
+      ->check(CLI::NonNegativeNumber);
+  commands.emplace_back(app, [args, failOption]() {
     if (!args->heatmap.empty() && !isImageExtension(args->heatmap))
       throw InputError("--heatmap: unknown image extension in '" + args->heatmap + "' (png, exr, pfm, tif)");
+    if (!args->heatmap.empty()) checkOutputPath(args->heatmap, "--heatmap");
+    if (args->warn > args->fail)
+      throw InputError("--warn " + std::to_string(args->warn) + " is above --fail " + std::to_string(args->fail) +
+                       (failOption->count() ? "" : " (the default; give --fail too)"));
     if (args->thresholds.empty()) args->thresholds = {1e-3};
     const Image a = readChecked(args->a, "A");
     const Image b = readChecked(args->b, "B");
@@ -87,7 +101,8 @@ void addDiffCommand(CLI::App& root, CommandList& commands) {
     if (!args->heatmap.empty()) differenceHeatmap(a, b, args->heatmapMin).write(args->heatmap);
     if (args->json) std::cout << diffJson(d, args->a, args->b).dump(2) << "\n";
     else printDiff(d, args->a, args->b);
-    return 0;
+    if (!(d.maxAbs <= args->fail)) return 2;  // NaN pixels make maxAbs infinite
+    return d.maxAbs > args->warn ? 1 : 0;
   });
 }
 

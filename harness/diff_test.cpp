@@ -155,7 +155,7 @@ TEST_F(DiffCommand, ReportsTheDifferenceOfTwoImagesAndWritesAHeatmap) {
   a.write(path("a.exr"));
   b.write(path("b.tif"));
   const Result r = runShell(umvrBinary().string() + " diff " + path("a.exr") + " " + path("b.tif") +
-                            " --json --threshold 0.1 --heatmap " + path("h.png"));
+                            " --json --threshold 0.1 --fail 0.2 --warn 0.2 --heatmap " + path("h.png"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("\"maxAbs\": 0.125"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("\"pixels\": 1,"), std::string::npos) << r.output;
@@ -199,6 +199,32 @@ TEST_F(DiffCommand, FoldsCountsTheDifferingPixelsOverFoldedCells) {
   const Result bad = runShell(folds + " --diff " + path("small.exr") + " " + path("small.exr"));
   EXPECT_EQ(bad.status, 2) << bad.output;
   EXPECT_NE(bad.output.find("--diff"), std::string::npos) << bad.output;
+}
+
+// idiff's exit status: 0 within --warn, 1 within --fail, 2 beyond it; both default to 0.
+TEST_F(DiffCommand, ExitStatusFollowsIdiff) {
+  Image a = filled(8, 8, 0.25f), b = filled(8, 8, 0.25f);
+  b.pixel(2, 3)[1] += 0.125f;
+  a.write(path("a.exr"));
+  b.write(path("b.exr"));
+  const std::string diff = umvrBinary().string() + " diff " + path("a.exr") + " " + path("b.exr");
+  EXPECT_EQ(runShell(umvrBinary().string() + " diff " + path("a.exr") + " " + path("a.exr")).status, 0);
+  EXPECT_EQ(runShell(diff).status, 2);
+  EXPECT_EQ(runShell(diff + " --warn 0.1 --fail 0.2").status, 1);
+  EXPECT_EQ(runShell(diff + " --warn 0.2 --fail 0.2").status, 0);
+  EXPECT_EQ(runShell(diff + " --warn 0.01 --fail 0.1 --json").status, 2);
+  const Result warnOnly = runShell(diff + " --warn 0.3");
+  EXPECT_EQ(warnOnly.status, 2);
+  EXPECT_NE(warnOnly.output.find("--warn"), std::string::npos) << warnOnly.output;
+}
+
+// A header's claimed size is checked against the file before the pixels are allocated.
+TEST_F(DiffCommand, PfmClaimingMorePixelsThanItHoldsIsRefusedNamingIt) {
+  std::ofstream(path("big.pfm"), std::ios::binary) << "PF\n8000 8000\n-1.0\n" << std::string(1200, '\0');
+  filled(4, 4, 0).write(path("a.exr"));
+  const Result r = runShell(umvrBinary().string() + " diff " + path("a.exr") + " " + path("big.pfm"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("big.pfm: truncated: a 8000x8000 PFM needs 768000000 bytes"), std::string::npos) << r.output;
 }
 
 TEST_F(DiffCommand, MissingFileExitsTwoNamingIt) {

@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <filesystem>
 #include <fstream>
 
 #include "../algorithms/common/error.h"
@@ -68,27 +67,6 @@ nlohmann::json buildContext() {
   return {{"gitSha", kUmvrGitSha},     {"compiler", kUmvrCompiler}, {"flags", kUmvrFlags},
           {"buildType", kUmvrBuildType}, {"cpu", cpu},              {"host", host},
           {"hardwareThreads", sysconf(_SC_NPROCESSORS_ONLN)}};
-}
-
-void writeFileAtomic(const std::string& path, const std::string& text) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path tmp = target.parent_path() / (".tmp-" + std::to_string(getpid()) + "-" + target.filename().string());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw InputError(path + ": cannot write file");
-    f << text;
-    if (!f.flush()) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw InputError(path + ": cannot write file");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path + ": cannot write file: " + ec.message());
-  }
 }
 
 }  // namespace umvr

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "../algorithms/common/atomic_file.h"  // writeFileAtomic, for the result files
 #include "../algorithms/common/memory.h"
 #include "../algorithms/common/mesh_info.h"
 #include "../algorithms/common/stats.h"
@@ -17,8 +18,5 @@ nlohmann::json toJson(const MeshInfo& info);
 // git sha, compiler, flags, build type, CPU model, host.
 nlohmann::json buildContext();
 const char* gitSha();
-
-// Write `text` to `path` atomically (temporary + rename); throws InputError.
-void writeFileAtomic(const std::string& path, const std::string& text);
 
 }  // namespace umvr

@@ -2,11 +2,16 @@
 // fresh `umvr run` child; its peak RSS comes from wait4, and a load-only child per dataset is
 // the baseline. A cell that crashes, times out, runs out of memory or exits non-zero is
 // recorded as failed with the reason and the matrix goes on; results are written atomically
-// and a rerun skips the cells that are done.
+// and a rerun skips the cells that are done. SIGINT/SIGTERM/SIGHUP end the running cell's
+// process group and record it as interrupted; a full disk stops the matrix with a summary,
+// leaving the cell unrecorded. Exit status: 0 every cell ok or skipped, 1 some failed (now or
+// earlier) or the matrix stopped, 2 a bad configuration, 128+N interrupted by signal N.
 #include <fnmatch.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -89,8 +94,46 @@ json childJson(const ChildResult& r, const std::vector<std::string>& argv) {
 
 struct Outcome {
   bool ok = false;
+  bool interrupted = false;
+  std::string diskFull;  // non-empty: the child could not write its result for lack of space
   json result;
 };
+
+// The system's words for "the file system refused the bytes" (ENOSPC, EFBIG, EDQUOT).
+std::string diskFullLine(const std::string& text) {
+  for (const char* s : {"No space left on device", "File too large", "Disk quota exceeded"})
+    if (const auto at = text.find(s); at != std::string::npos) {
+      const auto from = text.rfind('\n', at), to = text.find('\n', at);
+      return text.substr(from == std::string::npos ? 0 : from + 1, to == std::string::npos ? std::string::npos : to - from - 1);
+    }
+  return "";
+}
+
+// Remove the child's scratch files: its result, its log, and whatever it or its valgrind
+// wrote under the same prefix (left when it was killed).
+void removeScratch(const std::string& scratch) {
+  const fs::path dir = fs::path(scratch).parent_path();
+  const std::string prefix = fs::path(scratch).filename().string();
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+    if (it->path().filename().string().rfind(prefix, 0) == 0) fs::remove(it->path(), ec);
+}
+
+// The peak RSS of a baseline result that can be reused; none when the file is missing, not
+// "ok" or lacks the number (then the baseline is measured again).
+std::optional<std::uint64_t> reusableBaseline(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) return std::nullopt;
+  try {
+    const json j = json::parse(f);
+    if (j.value("status", "") == "ok" && j.contains("rss") && j["rss"].is_object() &&
+        j["rss"].contains("peakBytes") && j["rss"]["peakBytes"].is_number_unsigned())
+      return j["rss"]["peakBytes"].get<std::uint64_t>();
+  } catch (const json::exception&) {
+  }
+  std::cerr << "matrix: " << path << ": not a complete baseline result; measuring it again\n";
+  return std::nullopt;
+}
 
 // Run one child that writes `run.out`; merge what the parent measured into its result.
 Outcome runMeasured(const MatrixConfig& c, RunArgs run, const std::string& resultPath, const json& cell,
@@ -106,6 +149,8 @@ Outcome runMeasured(const MatrixConfig& c, RunArgs run, const std::string& resul
   const std::vector<std::string> argv = childArgv(run);
   const ChildResult r = runChild(argv, limits, log);
   Outcome out;
+  out.interrupted = r.interrupted;
+  if (!r.ok()) out.diskFull = diskFullLine(r.outputTail);
   json j;
   std::string reason = r.ok() ? "" : r.failureReason(limits);
   if (r.ok()) {
@@ -116,11 +161,10 @@ Outcome runMeasured(const MatrixConfig& c, RunArgs run, const std::string& resul
       reason = std::string("exit status 0 but no readable result: ") + e.what();
     }
   }
-  std::error_code ec;
-  fs::remove(run.out, ec);
-  fs::remove(log, ec);
+  removeScratch(scratch);
   if (!reason.empty()) {
-    j = {{"status", "failed"},          {"reason", reason},
+    j = {{"status", r.interrupted ? "interrupted" : "failed"}, {"reason", reason},
+         {"outOfMemory", r.outOfMemory()},
          {"outputTail", r.outputTail},  {"parameters", parametersJson(run)},
          {"context", buildContext()}};
   } else {
@@ -136,6 +180,7 @@ Outcome runMeasured(const MatrixConfig& c, RunArgs run, const std::string& resul
 
 int runMatrix(const MatrixArgs& a) {
   const MatrixConfig c = loadMatrixConfig(a.config, a.manifest);
+  catchInterrupts();
   std::vector<MatrixCell> cells = expandCells(c, a.rawDir);
   std::erase_if(cells, [&](const MatrixCell& cell) { return !matches(a.only, cell.key); });
   for (const auto& d : c.datasets) {
@@ -154,10 +199,11 @@ int runMatrix(const MatrixArgs& a) {
 
   // Decide what to run before starting, so that the progress line knows the total.
   std::vector<MatrixCell*> todo;
-  std::size_t done = 0, skipped = 0;
+  std::size_t done = 0, skipped = 0, failedEarlier = 0;
   for (auto& cell : cells) {
     const std::string status = existingStatus(cell.resultPath);
     const bool isDone = status == "ok" || (status == "failed" && !a.retryFailed);
+    if (status == "failed" && isDone && !a.force && cell.skipReason.empty()) ++failedEarlier;
     if (!cell.skipReason.empty()) {
       ++skipped;
       if (!a.dryRun && !isDone) {
@@ -186,6 +232,17 @@ int runMatrix(const MatrixArgs& a) {
   const auto t0 = Clock::now();
   std::size_t finished = 0, failed = 0;
   std::map<std::size_t, std::uint64_t> baselines;  // dataset index -> load-only peak RSS
+  std::string stop;  // why the matrix stopped before its end (a full disk)
+  // Write a result; when even that fails (the disk is full) stop the matrix.
+  auto record = [&](const std::string& path, const json& result) {
+    try {
+      writeFileAtomic(path, result.dump(2) + "\n");
+      return true;
+    } catch (const InputError& e) {
+      stop = e.what();
+      return false;
+    }
+  };
   auto progress = [&](const std::string& what) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     std::string eta = "?";
@@ -206,9 +263,8 @@ int runMatrix(const MatrixArgs& a) {
     if (!baselines.count(cell->dataset)) {
       const std::string bPath = baselinePath(c, a.rawDir, d);
       std::uint64_t rss = 0;
-      if (!a.force && existingStatus(bPath) == "ok") {
-        std::ifstream f(bPath);
-        rss = json::parse(f)["rss"]["peakBytes"].get<std::uint64_t>();
+      if (const auto reused = a.force ? std::optional<std::uint64_t>() : reusableBaseline(bPath)) {
+        rss = *reused;
       } else {
         progress("baseline " + d.name);
         RunArgs b = cell->run;
@@ -220,14 +276,23 @@ int runMatrix(const MatrixArgs& a) {
         b.counters = "none";
         json cj = {{"config", c.name}, {"key", "_baseline/" + d.name}, {"dataset", d.name}, {"loadOnly", true}};
         Outcome o = runMeasured(c, b, bPath, cj, true);
-        writeFileAtomic(bPath, o.result.dump(2) + "\n");
+        if (o.interrupted || !o.diskFull.empty()) {
+          stop = o.interrupted ? "" : "disk full: " + o.diskFull;
+          break;
+        }
+        if (!record(bPath, o.result)) break;
         if (o.ok) rss = o.result["rss"]["peakBytes"].get<std::uint64_t>();
         else report("baseline " + d.name + ": FAILED: " + o.result.value("reason", ""));
       }
       baselines[cell->dataset] = rss;
     }
+    if (interruptSignal()) break;
     progress(cell->key);
     Outcome o = runMeasured(c, cell->run, cell->resultPath, cellJson(c, *cell), cell->run.counters != "cachegrind");
+    if (!o.diskFull.empty()) {
+      stop = "disk full: " + o.diskFull;  // not recorded as failed: the rerun runs it again
+      break;
+    }
     const std::uint64_t base = baselines[cell->dataset];
     json& rss = o.result["rss"];
     if (base > 0) {
@@ -239,19 +304,35 @@ int runMatrix(const MatrixArgs& a) {
       rss["baselinePeakBytes"] = nullptr;  // baseline failed: no difference can be given
     }
     if (cell->run.counters == "cachegrind") rss["note"] = "includes valgrind's own memory; not for memory tables";
-    writeFileAtomic(cell->resultPath, o.result.dump(2) + "\n");
+    if (!record(cell->resultPath, o.result)) break;
+    if (o.interrupted) {
+      report(cell->key + ": INTERRUPTED (recorded; a rerun runs it again)");
+      break;
+    }
     ++finished;
     if (!o.ok) {
       ++failed;
       report(cell->key + ": FAILED: " + o.result.value("reason", ""));
     }
   }
-  if (!todo.empty()) progress("finished");
+  if (!todo.empty() && stop.empty() && !interruptSignal()) progress("finished");
   if (tty) std::cerr << "\n";
   std::cerr << "matrix " << c.name << ": " << finished - failed << " ok, " << failed << " failed, " << skipped
-            << " skipped, " << done << " already done; results under " << (fs::path(a.rawDir) / c.name).string()
-            << "\n";
-  return 0;
+            << " skipped, " << done << " already done";
+  if (failedEarlier) std::cerr << " (" << failedEarlier << " of them failed earlier; --retry-failed reruns them)";
+  std::cerr << "; results under " << (fs::path(a.rawDir) / c.name).string() << "\n";
+  const std::size_t notRun = todo.size() - finished;
+  if (const int sig = interruptSignal()) {
+    std::cerr << "matrix " << c.name << ": interrupted by signal " << sig << " (" << strsignal(sig) << "); " << notRun
+              << " cells not finished; a rerun continues\n";
+    return 128 + sig;
+  }
+  if (!stop.empty()) {
+    std::cerr << "matrix " << c.name << ": STOPPED: " << stop << "; " << notRun
+              << " cells not run or not recorded; free space and rerun to continue\n";
+    return 1;
+  }
+  return failed + failedEarlier > 0 ? 1 : 0;
 }
 
 void addMatrixCommand(CLI::App& root, CommandList& commands) {

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <fstream>
 
 #include "../algorithms/common/error.h"
+#include "../algorithms/common/integrator.h"
 #include "../algorithms/common/registry.h"
 
 namespace umvr {
@@ -27,6 +29,42 @@ std::string vec3Text(const json& v, const std::string& where) {
     s += (s.empty() ? "" : ",") + o.str();
   }
   return s;
+}
+
+// A name that becomes a folder or file under the results folder: never a path of its own.
+void checkFolderName(const std::string& name, const std::string& where) {
+  bool ok = !name.empty() && name != "." && name != ".." && name[0] != '.' && name.size() <= 128;
+  for (unsigned char c : name) ok &= c > 32 && c < 127 && c != '/' && c != '\\' && c != ':';
+  if (!ok)
+    throw InputError(where + ": '" + name + "' is not a folder name (printable, no '/', '\\' or ':', not starting with '.')");
+}
+
+std::int64_t integerIn(const json& o, const char* key, std::int64_t lo, std::int64_t hi, std::int64_t fallback,
+                       const std::string& where) {
+  if (!o.contains(key)) return fallback;
+  const json& v = o[key];
+  if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<std::uint64_t>() > std::uint64_t(hi)) ||
+      v.get<std::int64_t>() < lo || v.get<std::int64_t>() > hi)
+    throw InputError(where + ": '" + key + "' must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
+                     ", got " + v.dump());
+  return v.get<std::int64_t>();
+}
+
+std::vector<std::string> algorithmNames(const json& v, const std::string& where) {
+  if (!v.is_array()) throw InputError(where + ": must be an array of algorithm names (\"all\" for every one)");
+  std::vector<std::string> out;
+  for (const auto& a : v) {
+    if (!a.is_string()) throw InputError(where + ": an algorithm is a name, got " + a.dump());
+    const std::string key = a.get<std::string>();
+    if (key == "all") {
+      for (const auto& e : algorithms()) out.emplace_back(e.key);
+    } else if (!findAlgorithm(key)) {
+      throw InputError(where + ": unknown algorithm '" + key + "' (registered: " + algorithmList() + ")");
+    } else {
+      out.push_back(key);
+    }
+  }
+  return out;
 }
 
 std::string str(const json& o, const char* key, const std::string& where) {
@@ -62,7 +100,11 @@ void applyScene(const json& o, SceneArgs& s, const std::string& where, const fs:
     if (v.contains("dir")) s.dir = vec3Text(v["dir"], where + ".view.dir");
     if (v.contains("up")) s.up = vec3Text(v["up"], where + ".view.up");
     if (v.contains("center")) s.center = vec3Text(v["center"], where + ".view.center");
-    if (v.contains("width") && v["width"].is_number()) s.width = v["width"].get<double>();
+    if (v.contains("width")) {
+      if (!v["width"].is_number() || !(v["width"].get<double>() > 0) || !std::isfinite(v["width"].get<double>()))
+        throw InputError(where + ".view.width: must be a positive number, got " + v["width"].dump());
+      s.width = v["width"].get<double>();
+    }
   }
 }
 
@@ -130,15 +172,36 @@ DatasetSpec resolveNamed(const std::string& name, const std::string& manifestPat
       return d;
     }
   }
-  d.missing = "dataset '" + name + "' " + how;
-  return d;
+  // A name the manifest does not know is a mistake in the configuration, not a dataset to
+  // build: say which names there are.
+  std::string known;
+  if (!manifestPath.empty() && fs::exists(manifestPath)) {
+    std::ifstream f(manifestPath);
+    const json m = json::parse(f, nullptr, false);
+    const json& list = m.is_object() && m.contains("datasets") ? m["datasets"] : m;
+    if (list.is_array())
+      for (const auto& e : list)
+        if (e.is_object() && e.contains("name") && e["name"].is_string())
+          known += (known.empty() ? "" : ", ") + e["name"].get<std::string>();
+    if (list.is_object())
+      for (const auto& [k, v] : list.items()) known += (known.empty() ? "" : ", ") + k;
+    throw InputError("dataset '" + name + "': not in " + manifestPath + " (known: " + (known.empty() ? "none" : known) +
+                     ") and no datasets/data/" + name + ".vtk or .off");
+  }
+  throw InputError("dataset '" + name + "': no manifest at " + (manifestPath.empty() ? "(none given)" : manifestPath) +
+                   " and no datasets/data/" + name + ".vtk or .off (use builtin:NAME or an object with \"mesh\")");
 }
 
 std::vector<std::string> sizeList(const json& v, const std::string& where) {
   std::vector<std::string> out;
   if (!v.is_array()) throw InputError(where + ": expected an array of sizes");
   for (const auto& s : v) {
-    if (s.is_number_integer()) out.push_back(std::to_string(s.get<int>()) + "x" + std::to_string(s.get<int>()));
+    if (s.is_number_integer()) {
+      // Range first: get<int>() would wrap 4294967312 to 16.
+      if (!s.is_number_unsigned() || s.get<std::uint64_t>() < 1 || s.get<std::uint64_t>() > 32768)
+        throw InputError(where + ": size " + s.dump() + " is not in 1..32768");
+      out.push_back(std::to_string(s.get<int>()) + "x" + std::to_string(s.get<int>()));
+    }
     else if (s.is_string()) out.push_back(s.get<std::string>());
     else throw InputError(where + ": a size is 512 or \"640x480\"");
     int w, h;
@@ -188,18 +251,11 @@ MatrixConfig loadMatrixConfig(const std::string& path, const std::string& manife
       throw InputError(path + ": unknown key '" + k + "'");
   MatrixConfig c;
   c.file = path;
-  c.name = j.value("name", "");
-  if (c.name.empty() || c.name.find('/') != std::string::npos || c.name[0] == '.')
-    throw InputError(path + ": 'name' must be a non-empty folder name");
+  c.name = j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>() : "";
+  checkFolderName(c.name, path + ": name");
   try {
-    if (!j.contains("algorithms") || !j["algorithms"].is_array())
-      throw InputError(path + ": 'algorithms' must be an array (\"all\" for every registered one)");
-    for (const auto& a : j["algorithms"]) {
-      const std::string key = a.get<std::string>();
-      if (key == "all")
-        for (const auto& e : algorithms()) c.algorithms.emplace_back(e.key);
-      else c.algorithms.push_back(key);
-    }
+    if (!j.contains("algorithms")) throw InputError(path + ": 'algorithms' is missing");
+    c.algorithms = algorithmNames(j["algorithms"], path + ": algorithms");
     if (!j.contains("datasets") || !j["datasets"].is_array() || j["datasets"].empty())
       throw InputError(path + ": 'datasets' must be a non-empty array");
     for (const auto& d : j["datasets"]) {
@@ -208,8 +264,13 @@ MatrixConfig loadMatrixConfig(const std::string& path, const std::string& manife
       } else if (d.is_object()) {
         DatasetSpec spec;
         const std::string where = path + ": dataset";
+        for (const auto& [k, v] : d.items())
+          if (k != "name" && k != "mesh" && k != "q" && k != "scalar" && k != "split" && k != "view" && k != "tf" &&
+              k != "tfRange" && k != "note")
+            throw InputError(where + " " + d.value("name", "") + ": unknown key '" + k + "'");
         // A named entry may refine a manifest dataset (e.g. another view).
-        if (!d.contains("mesh") && d.contains("name")) spec = resolveNamed(d["name"].get<std::string>(), manifestPath);
+        if (!d.contains("mesh") && d.contains("name") && d["name"].is_string())
+          spec = resolveNamed(d["name"].get<std::string>(), manifestPath);
         spec.name = str(d, "name", where);
         applyScene(d, spec.scene, where + " '" + spec.name + "'", fs::path("."));
         if (spec.name.empty()) throw InputError(where + ": needs a 'name'");
@@ -223,19 +284,61 @@ MatrixConfig loadMatrixConfig(const std::string& path, const std::string& manife
       } else {
         throw InputError(path + ": a dataset is a name or an object");
       }
+      checkFolderName(c.datasets.back().name, path + ": datasets: name");
     }
+    for (std::size_t a = 0; a < c.datasets.size(); ++a)
+      for (std::size_t b = a + 1; b < c.datasets.size(); ++b)
+        if (c.datasets[a].name == c.datasets[b].name)
+          throw InputError(path + ": datasets: '" + c.datasets[a].name + "' is named twice");
     c.sizes = sizeList(j.value("sizes", json::array()), path + ": sizes");
     if (c.sizes.empty()) throw InputError(path + ": 'sizes' must not be empty");
     if (j.contains("cachegrindSizes")) c.cachegrindSizes = sizeList(j["cachegrindSizes"], path + ": cachegrindSizes");
     if (j.contains("cachegrindAlgorithms"))
-      c.cachegrindAlgorithms = j["cachegrindAlgorithms"].get<std::vector<std::string>>();
+      c.cachegrindAlgorithms = algorithmNames(j["cachegrindAlgorithms"], path + ": cachegrindAlgorithms");
     c.optionSets = j.value("options", json::object());
-    c.integrator = j.value("integrator", c.integrator);
-    c.threads = j.value("threads", c.threads);
-    c.repeat = j.value("repeat", c.repeat);
-    c.timeLimitSeconds = j.value("timeLimitSeconds", c.timeLimitSeconds);
-    c.memoryLimitBytes = j.value("memoryLimitBytes", c.memoryLimitBytes);
+    if (!c.optionSets.is_object()) throw InputError(path + ": 'options' must be an object {\"algorithm\": [[...], ...]}");
+    for (const auto& [algo, sets] : c.optionSets.items()) {
+      const std::string where = path + ": options." + algo;
+      if (!findAlgorithm(algo)) throw InputError(where + ": unknown algorithm (registered: " + algorithmList() + ")");
+      bool ok = sets.is_array();
+      for (const auto& set : sets) {
+        ok &= set.is_array();
+        if (ok)
+          for (const auto& o : set) ok &= o.is_string();
+      }
+      if (!ok) throw InputError(where + ": must be an array of option lists, e.g. [[], [\"precision=float\"]]");
+    }
+    if (j.contains("integrator")) {
+      if (!j["integrator"].is_string()) throw InputError(path + ": 'integrator' must be a string");
+      c.integrator = j["integrator"].get<std::string>();
+      try {
+        parseIntegrator(c.integrator);
+      } catch (const InputError& e) {
+        throw InputError(path + ": integrator: " + e.what());
+      }
+    }
+    c.threads = int(integerIn(j, "threads", 1, 256, c.threads, path));
+    c.repeat = int(integerIn(j, "repeat", 1, 1000, c.repeat, path));
+    if (j.contains("timeLimitSeconds")) {
+      const json& t = j["timeLimitSeconds"];
+      // A limit of 0 or less would turn the limit off: refuse it, every cell must end.
+      if (!t.is_number() || !(t.get<double>() > 0) || !(t.get<double>() <= 1e6))
+        throw InputError(path + ": 'timeLimitSeconds' must be a number in (0, 1e6], got " + t.dump());
+      c.timeLimitSeconds = t.get<double>();
+    }
+    if (j.contains("memoryLimitBytes")) {
+      const json& m = j["memoryLimitBytes"];
+      if (!m.is_number_unsigned())
+        throw InputError(path + ": 'memoryLimitBytes' must be a whole number of bytes >= 0 (0: no limit), got " + m.dump());
+      c.memoryLimitBytes = m.get<std::uint64_t>();
+    }
     c.selftest = j.value("selftest", json::object());
+    if (!c.selftest.is_object()) throw InputError(path + ": 'selftest' must be an object");
+    for (const auto& [k, v] : c.selftest.items()) {
+      const bool ok = ((k == "crashAtSize" || k == "sleepAtSize") && v.is_string()) ||
+                      (k == "sleepSeconds" && v.is_number() && v.get<double>() >= 0 && v.get<double>() <= 3600);
+      if (!ok) throw InputError(path + ": selftest." + k + ": unknown key or bad value " + v.dump());
+    }
   } catch (const json::exception& e) {
     throw InputError(path + ": " + e.what());
   }

@@ -1,11 +1,20 @@
 // Trust tests for the measurement harness (DESIGN.md §5): the parent's wait4 peak RSS and the
 // heap counter see a known allocation; crashing and timed-out children are recorded as
 // failed while the matrix goes on; a tiny matrix writes every field and a rerun skips it.
+// Failures are loud (issue 16): exit codes, validated configurations, no orphan processes
+// after a time-out or a kill, out of memory and a full disk named as such.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <thread>
 
 #include "cachegrind.h"
 #include "child_process.h"
@@ -17,6 +26,60 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+std::string readText(const std::string& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// Processes whose command line (arguments joined by NUL) contains `needle`, this one excluded.
+int processesWith(const std::string& needle) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/proc", ec)) {
+    const std::string pid = e.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos || pid == std::to_string(getpid())) continue;
+    const std::string cmd = readText((e.path() / "cmdline").string());
+    n += cmd.find(needle) != std::string::npos;
+  }
+  return n;
+}
+
+// Start argv with stdout+stderr to `log`; `fileSizeLimit` > 0: RLIMIT_FSIZE with SIGXFSZ
+// ignored, so that writes beyond it fail with EFBIG as on a full disk.
+pid_t spawnProcess(const std::vector<std::string>& argv, const std::string& log, rlim_t fileSizeLimit = 0) {
+  std::vector<char*> cargv;
+  for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
+  cargv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    if (fileSizeLimit) {
+      signal(SIGXFSZ, SIG_IGN);
+      const rlimit rl{fileSizeLimit, fileSizeLimit};
+      setrlimit(RLIMIT_FSIZE, &rl);
+    }
+    execv(cargv[0], cargv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+pid_t spawnUmvr(std::vector<std::string> args, const std::string& log, rlim_t fileSizeLimit = 0) {
+  args.insert(args.begin(), UMVR_EXE);
+  return spawnProcess(args, log, fileSizeLimit);
+}
+
+// Exit status, or 128 + the signal.
+int waitFor(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
 
 class HarnessTest : public ::testing::Test {
  protected:
@@ -81,7 +144,8 @@ TEST_F(HarnessTest, CrashAndTimeoutAreRecordedAsFailedAndTheMatrixGoesOn) {
                                           {"timeLimitSeconds", 3},
                                           {"selftest", {{"crashAtSize", "16x16"}, {"sleepAtSize", "24x24"}}}});
   const ChildResult r = matrix(config);
-  ASSERT_TRUE(r.ok()) << r.outputTail;
+  EXPECT_EQ(r.exitCode, 1) << "failed cells must fail the matrix\n" << r.outputTail;
+  EXPECT_NE(r.outputTail.find("1 ok, 2 failed"), std::string::npos) << r.outputTail;
   const json crashed = readJson(path("raw/fail/reference/cube/16.json"));
   EXPECT_EQ(crashed["status"], "failed");
   EXPECT_NE(crashed["reason"].get<std::string>().find("signal 11"), std::string::npos) << crashed["reason"];
@@ -100,25 +164,210 @@ TEST_F(HarnessTest, NonZeroExitKeepsTheChildsMessage) {
                                           {"options", {{"reference", {{"noSuchOption=1"}}}}},
                                           {"sizes", {8}},
                                           {"repeat", 1}});
-  ASSERT_TRUE(matrix(config).ok());
+  EXPECT_EQ(matrix(config).exitCode, 1);
   const json j = readJson(path("raw/bad/reference/cube/8-noSuchOption-1.json"));
   EXPECT_EQ(j["status"], "failed");
   EXPECT_NE(j["reason"].get<std::string>().find("exit status 2"), std::string::npos) << j["reason"];
   EXPECT_NE(j["reason"].get<std::string>().find("noSuchOption"), std::string::npos) << j["reason"];
 }
 
-TEST_F(HarnessTest, MissingDatasetAndUnknownAlgorithmAreSkippedNotFatal) {
-  const std::string config = writeConfig({{"name", "missing"},
-                                          {"algorithms", {"reference", "notAnAlgorithm"}},
-                                          {"datasets", {"noSuchDataset"}},
-                                          {"sizes", {8}}});
-  const ChildResult r = matrix(config);
-  ASSERT_TRUE(r.ok()) << r.outputTail;
+// A dataset the manifest knows but that is not built is skipped with how to build it; a
+// misspelt dataset or algorithm is a configuration error naming it (exit 2, nothing written).
+TEST_F(HarnessTest, UnbuiltDatasetIsSkippedAndMisspeltNamesAreErrors) {
+  std::ofstream(path("manifest.json")) << R"({"datasets": [{"name": "blunt"}, {"name": "spx"}]})";
+  auto run = [&](const json& config) {
+    return umvr({"matrix", writeConfig(config), "--raw-dir", path("raw"), "--manifest", path("manifest.json")});
+  };
+  const ChildResult r = run({{"name", "missing"}, {"algorithms", {"reference"}}, {"datasets", {"blunt"}}, {"sizes", {8}}});
+  EXPECT_EQ(r.exitCode, 0) << r.outputTail;
   EXPECT_NE(r.outputTail.find("make datasets"), std::string::npos) << r.outputTail;
-  const json j = readJson(path("raw/missing/reference/noSuchDataset/8.json"));
+  const json j = readJson(path("raw/missing/reference/blunt/8.json"));
   EXPECT_EQ(j["status"], "skipped");
   EXPECT_NE(j["reason"].get<std::string>().find("make datasets"), std::string::npos);
-  EXPECT_EQ(readJson(path("raw/missing/notAnAlgorithm/noSuchDataset/8.json"))["status"], "skipped");
+
+  const ChildResult typo = run({{"name", "typo"}, {"algorithms", {"reference"}}, {"datasets", {"blnut"}}, {"sizes", {8}}});
+  EXPECT_EQ(typo.exitCode, 2) << typo.outputTail;
+  EXPECT_NE(typo.outputTail.find("dataset 'blnut': not in"), std::string::npos) << typo.outputTail;
+  EXPECT_NE(typo.outputTail.find("known: blunt, spx"), std::string::npos) << typo.outputTail;
+  EXPECT_EQ(typo.outputTail.find("make datasets"), std::string::npos) << typo.outputTail;
+  const ChildResult algo =
+      run({{"name", "algo"}, {"algorithms", {"reference", "vfary"}}, {"datasets", {"blunt"}}, {"sizes", {8}}});
+  EXPECT_EQ(algo.exitCode, 2) << algo.outputTail;
+  EXPECT_NE(algo.outputTail.find("unknown algorithm 'vfary'"), std::string::npos) << algo.outputTail;
+  EXPECT_FALSE(fs::exists(path("raw/typo")));
+  EXPECT_FALSE(fs::exists(path("raw/algo")));
+}
+
+// Every field of a configuration is checked, with a message naming it, before anything runs.
+TEST_F(HarnessTest, ConfigurationFieldsAreValidated) {
+  const json good = {{"name", "v"},
+                     {"algorithms", {"reference"}},
+                     {"datasets", {{{"name", "cube"}, {"mesh", "builtin:cube-2-tet5"}}}},
+                     {"sizes", {8}}};
+  const std::vector<std::pair<json, std::string>> cases = {
+      {{{"timeLimitSeconds", 0}}, "'timeLimitSeconds'"},
+      {{{"timeLimitSeconds", -5}}, "'timeLimitSeconds'"},
+      {{{"memoryLimitBytes", -1}}, "'memoryLimitBytes'"},
+      {{{"memoryLimitBytes", 1.5}}, "'memoryLimitBytes'"},
+      {{{"sizes", {4294967312ull}}}, "size 4294967312"},
+      {{{"sizes", {0}}}, "size 0"},
+      {{{"threads", 0}}, "'threads'"},
+      {{{"repeat", "3"}}, "'repeat'"},
+      {{{"integrator", "simpson"}}, "integrator"},
+      {{{"datasets", {{{"name", "../../x"}, {"mesh", "builtin:cube-2-tet5"}}}}}, "'../../x' is not a folder name"},
+      {{{"datasets", {{{"name", "cube"}, {"mesh", "builtin:cube-2-tet5"}, {"view", {{"width", -1}}}}}}}, "view.width"},
+      {{{"options", {{"reference", {"x=1"}}}}}, "options.reference"},
+      {{{"options", {{"nosuch", {{}}}}}}, "options.nosuch"},
+      {{{"cachegrindAlgorithms", {"nosuch"}}}, "cachegrindAlgorithms"},
+      {{{"selftest", {{"crashAt", "8x8"}}}}, "selftest.crashAt"},
+      {{{"name", "a/b"}}, "name"},
+  };
+  for (const auto& [patch, needle] : cases) {
+    json config = good;
+    config.update(patch);
+    SCOPED_TRACE(patch.dump());
+    const std::string file = path("config.json");
+    std::ofstream(file) << config.dump(2);
+    const ChildResult r = matrix(file);
+    EXPECT_EQ(r.exitCode, 2) << r.outputTail;
+    EXPECT_NE(r.outputTail.find("config.json: "), std::string::npos) << r.outputTail;
+    EXPECT_NE(r.outputTail.find(needle), std::string::npos) << r.outputTail;
+    EXPECT_FALSE(fs::exists(path("raw"))) << "a refused configuration wrote results";
+    fs::remove_all(path("raw"));
+  }
+}
+
+// A baseline file without its numbers is measured again instead of ending the matrix.
+TEST_F(HarnessTest, IncompleteBaselineIsMeasuredAgain) {
+  const std::string config = writeConfig({{"name", "base"},
+                                          {"algorithms", {"reference"}},
+                                          {"datasets", {{{"name", "cube"}, {"mesh", "builtin:cube-2-tet5"}}}},
+                                          {"sizes", {8}},
+                                          {"repeat", 1}});
+  fs::create_directories(path("raw/base/_baseline"));
+  std::ofstream(path("raw/base/_baseline/cube.json")) << R"({"status":"ok"})";
+  const ChildResult r = matrix(config);
+  EXPECT_EQ(r.exitCode, 0) << r.outputTail;
+  EXPECT_NE(r.outputTail.find("not a complete baseline result"), std::string::npos) << r.outputTail;
+  EXPECT_GT(readJson(path("raw/base/_baseline/cube.json"))["rss"]["peakBytes"].get<std::uint64_t>(), 0u);
+  EXPECT_EQ(readJson(path("raw/base/reference/cube/8.json"))["status"], "ok");
+}
+
+// A child's process group dies with a time-out: a grandchild it left in the background too.
+TEST_F(HarnessTest, TimeOutKillsTheChildsWholeProcessGroup) {
+  const std::string marker = "31." + std::to_string(getpid());
+  ChildLimits limits;
+  limits.timeLimitSeconds = 0.5;
+  const ChildResult r = runChild({"/bin/sh", "-c", "sleep " + marker + " & sleep " + marker + "; wait"}, limits,
+                                 path("sh.log"));
+  EXPECT_TRUE(r.timedOut);
+  EXPECT_EQ(processesWith("sleep" + std::string(1, '\0') + marker), 0);
+}
+
+TEST_F(HarnessTest, MemoryLimitIsReportedAsOutOfMemory) {
+#if UMVR_SANITIZED
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: no RLIMIT_AS runs";
+#endif
+  // 300 MB of address space is less than umvr's libraries map before main (about 445 MB).
+  const std::string config = writeConfig({{"name", "oom"},
+                                          {"algorithms", {"reference"}},
+                                          {"datasets", {{{"name", "cube"}, {"mesh", "builtin:cube-2-tet5"}}}},
+                                          {"sizes", {8}},
+                                          {"repeat", 1},
+                                          {"memoryLimitBytes", 300000000}});
+  const ChildResult r = matrix(config);
+  EXPECT_EQ(r.exitCode, 1) << r.outputTail;
+  const json j = readJson(path("raw/oom/reference/cube/8.json"));
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_EQ(j["reason"].get<std::string>().rfind("out of memory under the memory limit of 300000000 B", 0), 0u)
+      << j["reason"];
+  EXPECT_TRUE(j["outOfMemory"].get<bool>());
+}
+
+// A full disk (here a file-size limit on the matrix and its children) stops the matrix with a
+// summary, records nothing half-written, and the rerun finishes it.
+TEST_F(HarnessTest, FullDiskStopsTheMatrixAndTheRerunFinishesIt) {
+  const std::string config = writeConfig({{"name", "full"},
+                                          {"algorithms", {"reference"}},
+                                          {"datasets", {{{"name", "cube"}, {"mesh", "builtin:cube-2-tet5"}}}},
+                                          {"sizes", {8, 12}},
+                                          {"repeat", 1}});
+  const int status = waitFor(spawnUmvr({"matrix", config, "--raw-dir", path("raw"), "--manifest", path("none.json")},
+                                       path("full.log"), 1500));
+  const std::string log = readText(path("full.log"));
+  EXPECT_EQ(status, 1) << log;
+  EXPECT_NE(log.find("STOPPED: disk full"), std::string::npos) << log;
+  EXPECT_NE(log.find("File too large"), std::string::npos) << log;
+  for (const auto& e : fs::recursive_directory_iterator(path("raw"))) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(name.find(".tmp-"), std::string::npos) << e.path();
+    EXPECT_EQ(name.find(".child-"), std::string::npos) << e.path();
+  }
+  const ChildResult rerun = matrix(config);
+  EXPECT_EQ(rerun.exitCode, 0) << rerun.outputTail;
+  EXPECT_EQ(readJson(path("raw/full/reference/cube/12.json"))["status"], "ok");
+}
+
+// The "done when" of issue 16: a matrix killed in the middle of a cell (SIGTERM: forwarded
+// to the cell's group and recorded; SIGKILL: the cell dies with it) leaves no process of it,
+// and the rerun finishes the matrix.
+TEST_F(HarnessTest, KilledMatrixLeavesNoProcessAndTheRerunFinishes) {
+  const std::string config = writeConfig({{"name", "kill"},
+                                          {"algorithms", {"reference"}},
+                                          {"datasets", {{{"name", "cube"}, {"mesh", "builtin:cube-2-tet5"}}}},
+                                          {"sizes", {8, 16}},
+                                          {"repeat", 1},
+                                          {"timeLimitSeconds", 60},
+                                          {"selftest", {{"sleepAtSize", "16x16"}, {"sleepSeconds", 3}}}});
+  const std::vector<std::string> args = {"matrix", config, "--raw-dir", path("raw"), "--manifest", path("none.json")};
+  for (int sig : {SIGTERM, SIGKILL}) {
+    SCOPED_TRACE(sig);
+    fs::remove_all(path("raw"));
+    const pid_t pid = spawnUmvr(args, path("kill.log"));
+    // Wait until the sleeping cell runs (its log exists), then kill the matrix.
+    bool running = false;
+    for (int i = 0; i < 600 && !running; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      std::error_code ec;
+      if (fs::is_directory(path("raw/kill/reference/cube"), ec))
+        for (const auto& e : fs::directory_iterator(path("raw/kill/reference/cube"), ec))
+          running |= e.path().filename().string().rfind("16.json.child-", 0) == 0;
+    }
+    ASSERT_TRUE(running) << readText(path("kill.log"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    kill(pid, sig);
+    const int status = waitFor(pid);
+    if (sig == SIGTERM) {
+      EXPECT_EQ(status, 128 + SIGTERM) << readText(path("kill.log"));
+      EXPECT_EQ(readJson(path("raw/kill/reference/cube/16.json"))["status"], "interrupted");
+    }
+    // No process whose arguments name this test's folder may survive (a second to die).
+    int left = 1;
+    for (int i = 0; i < 100 && left; ++i) {
+      left = processesWith(dir_.string());
+      if (left) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    EXPECT_EQ(left, 0) << "a process of the killed matrix survived";
+    const ChildResult rerun = matrix(config);
+    EXPECT_EQ(rerun.exitCode, 0) << rerun.outputTail;
+    EXPECT_EQ(readJson(path("raw/kill/reference/cube/16.json"))["status"], "ok");
+    EXPECT_NE(rerun.outputTail.find("1 already done"), std::string::npos) << rerun.outputTail;
+  }
+}
+
+// `make reproduce-tables` stops at a build error instead of running an old binary.
+TEST_F(HarnessTest, ReproduceTablesStopsAtABuildError) {
+  if (!fs::exists("/usr/bin/make")) GTEST_SKIP() << "no make";
+  const fs::path source = fs::path(UMVR_SOURCE_DIR);
+  fs::create_directories(path("build/bin"));
+  std::ofstream(path("build/CMakeCache.txt")) << "this is not a CMake cache\n";
+  std::ofstream(path("build/bin/umvr")) << "#!/bin/sh\ntouch " << path("ran") << "\n";
+  fs::permissions(path("build/bin/umvr"), fs::perms::owner_all);
+  const int status = waitFor(spawnProcess({"/usr/bin/make", "-s", "-C", source.string(), "reproduce-tables", "QUICK=1",
+                                           "BUILD=" + path("build"), "JOBS=1"},
+                                          path("make.log")));
+  EXPECT_NE(status, 0) << readText(path("make.log"));
+  EXPECT_FALSE(fs::exists(path("ran"))) << "the matrix ran after a failed build\n" << readText(path("make.log"));
 }
 
 TEST_F(HarnessTest, TinyMatrixWritesEveryFieldAndARerunSkipsDoneCells) {

@@ -1,7 +1,9 @@
 // umvr render: the contract every script and test uses (one frame of one algorithm).
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
+#include "../algorithms/common/atomic_file.h"
 #include "../algorithms/common/error.h"
 #include "../algorithms/common/image.h"
 #include "../algorithms/common/registry.h"
@@ -17,7 +19,7 @@ namespace {
 void addRenderCommand(CLI::App& root, CommandList& commands) {
   struct Args {
     SceneArgs scene;
-    std::string algorithm, out, stats;
+    std::string algorithm, out, stats, background;
     std::vector<std::string> options;
     int threads = 1;
   };
@@ -31,12 +33,22 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--out", args->out, "Output image (.png 8-bit straight alpha; .exr/.pfm/.tif float premultiplied)")
       ->required();
   app->add_option("--stats", args->stats, "Write timings, memory and frame statistics as JSON");
+  app->add_option("--background", args->background,
+                  "Composite over the opaque colour R,G,B (each 0..1) before writing: an opaque image");
   commands.emplace_back(app, [args]() {
     // Validate everything cheap before any heavy work, so a bad option leaves no output.
     if (!isImageExtension(args->out))
       throw InputError("--out: unknown image extension in '" + args->out + "' (png, exr, pfm, tif)");
     if (!args->stats.empty() && std::filesystem::path(args->stats).extension() != ".json")
       throw InputError("--stats: expected a .json file, got '" + args->stats + "'");
+    checkOutputPath(args->out, "--out");
+    if (!args->stats.empty()) checkOutputPath(args->stats, "--stats");
+    std::optional<Vec3> background;
+    if (!args->background.empty()) {
+      background = parseVec3(args->background, "--background");
+      for (double c : {background->x, background->y, background->z})
+        if (c < 0 || c > 1) throw InputError("--background: each of R,G,B must lie in 0..1, got '" + args->background + "'");
+    }
     CountingResource memory;  // declared first: it must outlive the renderer's containers
     auto renderer = createRenderer(args->algorithm, Options::parse(args->options));
     renderer->setThreads(args->threads);
@@ -46,9 +58,12 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
     const View view = buildView(args->scene, mesh);
     const Integrator integrator = buildIntegrator(args->scene, mesh);
 
-    const TimedFrame frame = prepareAndRender(*renderer, mesh, memory, view, integrator);
+    TimedFrame frame = prepareAndRender(*renderer, mesh, memory, view, integrator);
+    if (background) frame.image.compositeOver(background->x, background->y, background->z);
     frame.image.write(args->out);
-    if (!args->stats.empty()) {
+    // The image and its statistics are one result: when the statistics cannot be written,
+    // the image goes too.
+    if (!args->stats.empty()) try {
       nlohmann::json j = {{"algorithm", args->algorithm},
                           {"mesh", mesh.label},
                           {"size", {view.imageWidth, view.imageHeight}},
@@ -62,6 +77,10 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
                           {"frame", toJson(frame.stats)},
                           {"context", buildContext()}};
       writeFileAtomic(args->stats, j.dump(2) + "\n");
+    } catch (...) {
+      std::error_code ec;
+      std::filesystem::remove(args->out, ec);
+      throw;
     }
     std::cerr << args->algorithm << ": prepare " << frame.prepareSeconds << " s, render "
               << frame.renderSeconds << " s, peak heap " << memory.peakBytes() << " B, unresolved "

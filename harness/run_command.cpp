@@ -84,6 +84,8 @@ int runOne(const RunArgs& a) {
     throw InputError("--out: expected a .json file, got '" + a.out + "'");
   if (!a.image.empty() && !isImageExtension(a.image))
     throw InputError("--image: unknown image extension in '" + a.image + "' (png, exr, pfm, tif)");
+  checkOutputPath(a.out, "--out");
+  if (!a.image.empty()) checkOutputPath(a.image, "--image");
   if (a.selftestAllocate) return selftestAllocate(a);
   if (a.algorithm.empty() && !a.loadOnly) throw InputError("--algorithm: required (" + algorithmList() + ")");
 
@@ -181,7 +183,13 @@ int runOne(const RunArgs& a) {
   }
   j["counters_available"] = j["counters"]["available"];
   j["selfPeakRssBytes"] = selfPeakRssBytes();
-  writeFileAtomic(a.out, j.dump(2) + "\n");
+  try {
+    writeFileAtomic(a.out, j.dump(2) + "\n");
+  } catch (...) {
+    std::error_code ec;  // the image without its result is no result
+    if (!a.image.empty()) std::filesystem::remove(a.image, ec);
+    throw;
+  }
   std::cerr << a.algorithm << ": prepare " << prepareSeconds << " s, render median " << median(renderSeconds)
             << " s, peak heap " << memory.peakBytes() << " B\n";
   return 0;

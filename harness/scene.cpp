@@ -1,19 +1,20 @@
 #include "scene.h"
 
 #include <cerrno>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
+#include "../algorithms/common/diagnostics.h"
 #include "../algorithms/common/error.h"
+#include "../algorithms/common/image.h"
 #include "../algorithms/common/registry.h"
 #include "../algorithms/common/synthetic.h"
 
 namespace umvr {
-namespace {
-
-Vec3 parseVec(const std::string& text, const std::string& option) {
+Vec3 parseVec3(const std::string& text, const std::string& option) {
   std::vector<double> v;
   std::stringstream ss(text);
   std::string item;
@@ -21,12 +22,25 @@ Vec3 parseVec(const std::string& text, const std::string& option) {
     char* end = nullptr;
     errno = 0;
     const double x = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end || errno || !std::isfinite(x))
+    // ERANGE with a result below 1 is an underflow (1e-400): strtod's 0 or denormal is kept.
+    const bool underflow = errno == ERANGE && std::fabs(x) < 1;
+    if (item.empty() || *end || (errno && !underflow) || !std::isfinite(x))
       throw InputError(option + ": expected X,Y,Z with finite numbers, got '" + text + "'");
+    if (underflow)
+      note(option + ": " + item + " is below the smallest double and was read as " + (x == 0 ? "0" : "a denormal"));
     v.push_back(x);
   }
   if (v.size() != 3) throw InputError(option + ": expected X,Y,Z, got '" + text + "'");
   return {v[0], v[1], v[2]};
+}
+
+namespace {
+
+// A direction only matters up to its length: scale it so its largest component is 1, which
+// keeps 1e200,1e200,0 and 1e-200,0,0 from overflowing or underflowing when normalised.
+Vec3 direction(const Vec3& v) {
+  const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+  return m > 0 && std::isfinite(m) ? v * (1.0 / m) : v;
 }
 
 }  // namespace
@@ -105,20 +119,31 @@ void parseSize(const std::string& text, int& w, int& h) {
   if (x == std::string::npos) throw InputError("--size: expected WxH, got '" + text + "'");
   w = num(text.substr(0, x));
   h = num(text.substr(x + 1));
-  if (std::uint64_t(w) * std::uint64_t(h) > (1ull << 28))
+  if (std::uint64_t(w) * std::uint64_t(h) > Image::kMaxImagePixels)
     throw InputError("--size: " + text + " is more than 2^28 pixels (16384x16384)");
 }
 
 View buildView(const SceneArgs& a, const Mesh& mesh) {
   int w, h;
   parseSize(a.size, w, h);
-  const Vec3 dir = a.dir.empty() ? Vec3{0, 0, -1} : parseVec(a.dir, "--dir");
+  const Vec3 dir = a.dir.empty() ? Vec3{0, 0, -1} : direction(parseVec3(a.dir, "--dir"));
   Vec3 up{0, 1, 0};
-  if (!a.up.empty()) up = parseVec(a.up, "--up");
+  if (!a.up.empty()) up = direction(parseVec3(a.up, "--up"));
   else if (length(dir) > 0 && length(cross(normalize(dir), up)) < 1e-6) up = {0, 0, 1};
   View v = fitView(mesh, dir, up, w, h);
-  if (!a.center.empty()) v.center = parseVec(a.center, "--center");
+  if (!a.center.empty()) v.center = parseVec3(a.center, "--center");
   if (a.width != 0) v.width = a.width;
+  // A fitted view overflows when the mesh's extent does not fit in a double: say so, rather
+  // than blame a --width or --center the user did not give.
+  if ((a.width == 0 && !std::isfinite(v.width)) || (a.center.empty() && !isFinite(v.center))) {
+    const Bounds b = mesh.bounds();
+    std::ostringstream s;
+    s.precision(3);
+    s << "--mesh " << mesh.label << ": its bounds (" << b.lo.x << "," << b.lo.y << "," << b.lo.z << ") to (" << b.hi.x
+      << "," << b.hi.y << "," << b.hi.z << ") are too large to fit a view in double precision"
+      << " (give --center and --width, or rescale the mesh)";
+    throw InputError(s.str());
+  }
   validateView(v);
   return v;
 }

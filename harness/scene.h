@@ -34,6 +34,9 @@ std::string algorithmOptionHelp();
 
 // Load or generate the mesh (throws InputError).
 Mesh loadSceneMesh(const SceneArgs& args);
+// Parse "X,Y,Z" (finite numbers; an underflow such as 1e-400 is read as 0 with a note);
+// InputError naming `option`.
+Vec3 parseVec3(const std::string& text, const std::string& option);
 // Parse "WxH" (1..32768 each) into the view's image size.
 void parseSize(const std::string& text, int& width, int& height);
 View buildView(const SceneArgs& args, const Mesh& mesh);

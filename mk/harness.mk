@@ -10,13 +10,17 @@ MATRIX_FLAGS  = $(if $(FORCE),--force,)
 
 .PHONY: reproduce-tables bench
 
+# The build's own exit status stops the recipe (a compile error must not let an old binary run
+# the matrix). Failed cells (matrix exit 1) still get their tables, and then fail the target;
+# a bad configuration or an interrupt (exit >= 2) stops at once.
 reproduce-tables: $(BUILD)/CMakeCache.txt
-	@cmake --build $(BUILD) -j $(JOBS) --target umvr | grep -v -e '^\[' -e '^gmake' || true
+	cmake --build $(BUILD) -j $(JOBS) --target umvr
 	@test -f datasets/data/index.json || echo "reproduce-tables: datasets/data is empty; run 'make datasets' first (cells without data are recorded as skipped)"
-	$(UMVR) matrix $(MATRIX_CONFIG) $(MATRIX_FLAGS)
-	$(PY) harness/tables/make_tables.py --raw results/raw/$(MATRIX_NAME) --out results
-	$(PY) harness/tables/readme_tables.py --raw results/raw/$(MATRIX_NAME)
+	@status=0; $(UMVR) matrix $(MATRIX_CONFIG) $(MATRIX_FLAGS) || status=$$?; \
+	if [ $$status -ge 2 ]; then exit $$status; fi; \
+	$(PY) harness/tables/make_tables.py --raw results/raw/$(MATRIX_NAME) --out results && \
+	$(PY) harness/tables/readme_tables.py --raw results/raw/$(MATRIX_NAME) && exit $$status
 
 bench: $(BUILD)/CMakeCache.txt
-	@cmake --build $(BUILD) -j $(JOBS) --target umvr-bench | grep -v -e '^\[' -e '^gmake' || true
+	cmake --build $(BUILD) -j $(JOBS) --target umvr-bench
 	$(BUILD)/bin/umvr-bench $(BENCH_ARGS)

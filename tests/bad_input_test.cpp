@@ -2,7 +2,8 @@
 // naming it, and the umvr CLI turns bad files and bad options into one line on stderr,
 // exit status 2 and no output file.
 #include <gtest/gtest.h>
-#include <spawn.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <fcntl.h>
 #include <unistd.h>
@@ -14,11 +15,10 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/image.h"
 #include "common/mesh_io.h"
 #include "common/registry.h"
 #include "common/transfer_function.h"
-
-extern char** environ;
 
 namespace umvr {
 namespace {
@@ -66,6 +66,7 @@ TEST_P(BadFile, RejectedWithOneLineNamingTheFile) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find(name), std::string::npos) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    for (unsigned char c : msg) EXPECT_GE(c, 0x20) << "a raw control byte in: " << msg;
   }
 }
 
@@ -91,27 +92,38 @@ std::string readFile(const std::string& path) {
   return ss.str();
 }
 
-CliRun runUmvr(const std::vector<std::string>& args) {
+// Run umvr; `fileSizeLimit` > 0 runs it under RLIMIT_FSIZE with SIGXFSZ ignored, so that a
+// write beyond the limit fails with EFBIG as it would with ENOSPC on a full disk (no root,
+// no mount needed, the same on every CI machine).
+CliRun runUmvr(const std::vector<std::string>& args, rlim_t fileSizeLimit = 0) {
   const fs::path dir = fs::path(::testing::TempDir()) / ("umvr_bad_cli_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string errPath = (dir / "stderr.txt").string(), outPath = (dir / "stdout.txt").string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   std::vector<std::string> all{UMVR_BIN};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
-  pid_t pid = 0;
   CliRun r;
-  if (posix_spawn(&pid, UMVR_BIN, &actions, nullptr, argv.data(), environ) == 0) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int out = open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(out, 1);
+    dup2(err, 2);
+    if (fileSizeLimit) {
+      signal(SIGXFSZ, SIG_IGN);
+      const rlimit rl{fileSizeLimit, fileSizeLimit};
+      setrlimit(RLIMIT_FSIZE, &rl);
+    }
+    execv(UMVR_BIN, argv.data());
+    _exit(127);
+  }
+  if (pid > 0) {
     int status = 0;
     waitpid(pid, &status, 0);
     r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
-  posix_spawn_file_actions_destroy(&actions);
   r.err = readFile(errPath);
   r.out = readFile(outPath);
   return r;
@@ -183,6 +195,127 @@ TEST_F(Cli, HelpListsEachAlgorithmsOptions) {
       EXPECT_NE(r.out.find(std::string(entry.key) + ": " + optionSummary(entry)), std::string::npos)
           << command << " --help lacks " << entry.key << "'s options:\n" << r.out;
   }
+}
+
+// Issue 16: full disk, exit codes, error text, raw bytes, misleading refusals.
+
+TEST_F(Cli, BareUmvrPrintsItsHelpAndFails) {
+  const CliRun r = runUmvr({});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("render"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no command given"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, FullDiskLeavesNoImageAndSaysWhy) {
+  const fs::path dir = fs::path(out_).parent_path();
+  for (const char* ext : {".png", ".exr", ".pfm"}) {
+    const std::string img = (dir / ("umvr_full_" + std::to_string(::getpid()) + ext)).string();
+    const CliRun r = runUmvr({"render", "--algorithm", "reference", "--mesh", "builtin:cube-3-tet5", "--size", "64x64",
+                              "--out", img},
+                             64);
+    EXPECT_EQ(r.status, 2) << ext << ": " << r.err;
+    EXPECT_NE(r.err.find("cannot write image: File too large"), std::string::npos) << ext << ": " << r.err;
+    EXPECT_FALSE(fs::exists(img)) << ext;
+  }
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-" + std::to_string(::getpid())), std::string::npos) << e.path();
+}
+
+TEST_F(Cli, OutputNamingADirectoryIsRefusedBeforeRendering) {
+  const std::string d = out_ + ".d";
+  fs::create_directories(d);
+  for (const char* option : {"--out", "--stats"}) {
+    std::vector<std::string> args = render({});
+    if (std::string(option) == "--out") args[8] = d;
+    else args.insert(args.end(), {"--stats", d});
+    const CliRun r = runUmvr(args);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find(std::string(option) + ": " + d + " is a directory"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("Success"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out_));
+  }
+  const CliRun run = runUmvr({"run", "--algorithm", "reference", "--mesh", "builtin:cube-3-tet5", "--out", d});
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_EQ(run.err.find("Success"), std::string::npos) << run.err;
+  fs::remove_all(d);
+}
+
+// The image and its statistics are one result: no image without them.
+TEST_F(Cli, UnwritableStatsTakeTheImageWithThem) {
+  const std::string pfm = out_ + ".pfm", stats = out_ + ".json";
+  const CliRun r = runUmvr({"render", "--algorithm", "reference", "--mesh", "builtin:cube-3-tet5", "--size", "8x8",
+                            "--out", pfm, "--stats", stats},
+                           1200);  // the 8x8 PFM (783 bytes) fits, its statistics do not
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(stats + ": cannot write file: File too large"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(pfm));
+  EXPECT_FALSE(fs::exists(stats));
+}
+
+TEST_F(Cli, FileBytesInMessagesAreEscaped) {
+  const CliRun r = runUmvr({"info", bad("vtk_escape_in_format.vtk")});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("BIN\\x1b[2J\\x00ARY"), std::string::npos) << r.err;
+}
+
+class CliFiles : public Cli {
+ protected:
+  std::string file(const std::string& name, const std::string& bytes) {
+    const std::string p = out_ + "." + name;
+    std::ofstream(p, std::ios::binary) << bytes;
+    files_.push_back(p);
+    return p;
+  }
+  void TearDown() override {
+    for (const auto& f : files_) fs::remove(f);
+    fs::remove(out_);
+  }
+  std::vector<std::string> files_;
+};
+
+TEST_F(CliFiles, ByteOrderMarkAndUnderflowAreRead) {
+  const std::string tet = "4 1\n0 0 0 0\n1 0 0 1e-400\n0 1 0 1\n0 0 1 0.5\n0 1 2 3\n";
+  const std::string off = file("bom.off", "\xEF\xBB\xBFOFF\n" + tet);
+  const std::string tf = file("bom.tf", "\xEF\xBB\xBF" "0 1 0 0 1\n1 0 0 1 2\n");
+  const CliRun r = runUmvr({"render", "--algorithm", "reference", "--mesh", off, "--tf", tf, "--size", "8x8",
+                            "--out", out_});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("note: " + off + ":4: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("below the smallest double"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out_));
+}
+
+TEST_F(CliFiles, HugeBoundsAreBlamedOnTheMeshNotOnWidth) {
+  const std::string off = file("huge.off", "OFF\n4 1\n-1.7e308 0 0 0\n1.7e308 0 0 1\n0 1 0 1\n0 0 1 0\n0 1 2 3\n");
+  const CliRun r = runUmvr({"render", "--algorithm", "reference", "--mesh", off, "--size", "8x8", "--out", out_});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err.find("--width: must be"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("too large to fit a view"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out_));
+}
+
+TEST_F(Cli, ExtremeDirectionsAreDirections) {
+  for (const char* dir : {"1e200,1e200,0", "1e-200,0,-1e-200", "1e-400,0,-1"}) {
+    const CliRun r = runUmvr(render({"--dir", dir}));
+    EXPECT_EQ(r.status, 0) << dir << ": " << r.err;
+    fs::remove(out_);
+  }
+  EXPECT_NE(runUmvr(render({"--dir", "1e-400,0,-1"})).err.find("note: --dir: 1e-400"), std::string::npos);
+}
+
+TEST_F(Cli, BackgroundMakesAnOpaqueImage) {
+  const std::string exr = out_ + ".exr";
+  const CliRun r = runUmvr({"render", "--algorithm", "reference", "--mesh", "builtin:cube-3-tet5", "--size", "8x8",
+                            "--width", "10", "--background", "1,0.5,0", "--out", exr});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Image img = Image::read(exr);
+  fs::remove(exr);
+  const float* corner = img.pixel(0, 0);  // outside the cube: the background
+  EXPECT_FLOAT_EQ(corner[0], 1.0f);
+  EXPECT_FLOAT_EQ(corner[1], 0.5f);
+  EXPECT_FLOAT_EQ(corner[3], 1.0f);
+  expectRejected(render({"--background", "2,0,0"}), "--background");
 }
 
 // CLI11's own parse errors (an unknown flag) print its message and a "Run with --help" hint.

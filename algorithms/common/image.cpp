@@ -1,14 +1,14 @@
 #include "image.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <unistd.h>
 
+#include "atomic_file.h"
 #include "error.h"
 
 namespace umvr {
@@ -48,70 +48,82 @@ void Image::write(const std::string& path) const {
   const std::string ext = extensionOf(path);
   if (!isImageExtension(path))
     throw InputError("--out: unknown image extension '" + ext + "' in " + path + " (png, exr, pfm, tif)");
-  // OpenImageIO picks the format from the name, so keep the extension on the temporary.
-  const std::filesystem::path target(path);
-  const std::filesystem::path tmp =
-      target.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + target.filename().string());
-  if (ext == ".pfm") {
-    writePfm(tmp.string(), path);
-  } else {
-    writeOiio(tmp.string(), path, ext);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path + ": cannot write image: " + ec.message());
-  }
+  if (ext == ".pfm") writeFileAtomic(path, encodePfm(), "image");
+  else writeOiio(path, ext);
 }
 
 // PFM holds 1 or 3 channels (Debian's OpenImageIO 2.4 reads it but has no writer): write the
 // premultiplied RGB ourselves, little-endian, rows bottom to top as the format says.
-void Image::writePfm(const std::string& tmp, const std::string& path) const {
-  std::ofstream f(tmp, std::ios::binary);
-  f << "PF\n" << width_ << " " << height_ << "\n-1.0\n";
+std::string Image::encodePfm() const {
+  std::string out = "PF\n" + std::to_string(width_) + " " + std::to_string(height_) + "\n-1.0\n";
   std::vector<float> row(std::size_t(width_) * 3);
   for (int j = height_ - 1; j >= 0; --j) {
     for (int i = 0; i < width_; ++i)
       for (int c = 0; c < 3; ++c) row[std::size_t(i) * 3 + c] = pixel(i, j)[c];
-    f.write(reinterpret_cast<const char*>(row.data()), std::streamsize(row.size() * sizeof(float)));
+    out.append(reinterpret_cast<const char*>(row.data()), row.size() * sizeof(float));
   }
-  if (!f.flush()) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path + ": cannot write image");
-  }
+  return out;
 }
 
-void Image::writeOiio(const std::string& tmpName, const std::string& path, const std::string& ext) const {
-  const std::filesystem::path tmp(tmpName);
-  auto out = OIIO::ImageOutput::create(tmp.string());
+std::vector<unsigned char> Image::straightAlpha8() const {
+  std::vector<unsigned char> px(rgba_.size());
+  for (std::size_t p = 0; p < rgba_.size(); p += 4) {
+    const float a = rgba_[p + 3];
+    for (int c = 0; c < 3; ++c) {
+      const float v = a > 0 ? rgba_[p + c] / a : 0.0f;
+      px[p + c] = (unsigned char)std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f);
+    }
+    px[p + 3] = (unsigned char)std::lround(std::clamp(a, 0.0f, 1.0f) * 255.0f);
+  }
+  return px;
+}
+
+// Encode in memory where the format allows it (PNG, EXR), so that every byte reaches the
+// disk through the one checked writer: libpng's own file writes ignore a full disk. Formats
+// without in-memory output (TIFF) write the temporary themselves and report their errors.
+void Image::writeOiio(const std::string& path, const std::string& ext) const {
+  const std::string tmp = temporaryPathFor(path);
+  OIIO::Filesystem::IOVecOutput memory;
+  auto out = OIIO::ImageOutput::create(tmp);
   if (!out) throw InputError(path + ": cannot create an image writer: " + OIIO::geterror());
+  const bool inMemory = out->supports("ioproxy");
+  if (inMemory) out->set_ioproxy(&memory);
   bool ok = false;
   if (ext == ".png") {
-    // 8-bit straight alpha: un-premultiply, clamp, round.
-    std::vector<unsigned char> px(rgba_.size());
-    for (std::size_t p = 0; p < rgba_.size(); p += 4) {
-      const float a = rgba_[p + 3];
-      for (int c = 0; c < 3; ++c) {
-        const float v = a > 0 ? rgba_[p + c] / a : 0.0f;
-        px[p + c] = (unsigned char)std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f);
-      }
-      px[p + 3] = (unsigned char)std::lround(std::clamp(a, 0.0f, 1.0f) * 255.0f);
-    }
+    // 8-bit straight alpha, converted here; the attribute tells OpenImageIO not to
+    // un-premultiply a second time.
+    const std::vector<unsigned char> px = straightAlpha8();
     OIIO::ImageSpec spec(width_, height_, 4, OIIO::TypeDesc::UINT8);
-    ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, px.data()) && out->close();
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    ok = out->open(tmp, spec) && out->write_image(OIIO::TypeDesc::UINT8, px.data()) && out->close();
   } else {
     OIIO::ImageSpec spec(width_, height_, 4, OIIO::TypeDesc::FLOAT);
     spec.attribute("oiio:UnassociatedAlpha", 0);
-    ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, rgba_.data()) && out->close();
+    ok = out->open(tmp, spec) && out->write_image(OIIO::TypeDesc::FLOAT, rgba_.data()) && out->close();
   }
   if (!ok) {
-    const std::string why = out->geterror();
+    std::string why = out->geterror();
     out.reset();
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
-    throw InputError(path + ": cannot write image: " + why);
+    throw InputError(path + ": cannot write image: " + (why.empty() ? "the image writer failed" : why));
+  }
+  out.reset();
+  if (inMemory) {
+    const std::vector<unsigned char>& bytes = memory.buffer();
+    writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), "image");
+  } else {
+    commitTemporary(tmp, path, "image");
+  }
+}
+
+void Image::compositeOver(double r, double g, double b) {
+  for (std::size_t p = 0; p < rgba_.size(); p += 4) {
+    const float t = 1.0f - rgba_[p + 3];
+    rgba_[p] += t * float(r);
+    rgba_[p + 1] += t * float(g);
+    rgba_[p + 2] += t * float(b);
+    rgba_[p + 3] = 1.0f;
   }
 }
 
@@ -120,9 +132,26 @@ Image Image::read(const std::string& path) {
   if (!in) throw InputError(path + ": cannot read image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
   const int w = spec.width, h = spec.height, nc = spec.nchannels;
-  std::vector<float> px(std::size_t(w) * h * nc);
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, px.data()))
-    throw InputError(path + ": cannot read image: " + in->geterror());
+  // Check the size the header claims before allocating for it: a small file must not make
+  // us reserve gigabytes (the same cap as --size).
+  const std::uint64_t pixels = std::uint64_t(std::max(w, 0)) * std::uint64_t(std::max(h, 0));
+  if (w <= 0 || h <= 0 || nc <= 0 || nc > 64 || pixels > kMaxImagePixels)
+    throw InputError(path + ": the header claims a " + std::to_string(w) + "x" + std::to_string(h) + " image of " +
+                     std::to_string(nc) + " channels (at most 2^28 pixels are read)");
+  if (extensionOf(path) == ".pfm") {
+    // PFM is uncompressed: the file must hold every float the header announces.
+    std::error_code ec;
+    const std::uint64_t fileBytes = std::filesystem::file_size(path, ec);
+    const std::uint64_t needed = pixels * std::uint64_t(nc) * sizeof(float);
+    if (ec || fileBytes < needed)
+      throw InputError(path + ": truncated: a " + std::to_string(w) + "x" + std::to_string(h) + " PFM needs " +
+                       std::to_string(needed) + " bytes of pixels, the file has " + std::to_string(fileBytes));
+  }
+  std::vector<float> px(pixels * std::size_t(nc));
+  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, px.data())) {
+    const std::string why = in->geterror();
+    throw InputError(path + ": cannot read image: " + (why.empty() ? "the pixel data cannot be decoded" : why));
+  }
   Image img(w, h);
   for (std::size_t i = 0, n = std::size_t(w) * h; i < n; ++i) {
     for (int c = 0; c < 4; ++c) {

@@ -1,8 +1,10 @@
 // Premultiplied RGBA float image, row 0 at the top (DESIGN.md §2). Background is
 // transparent black. Written by extension: .exr and .tif keep float premultiplied RGBA,
-// .pfm float premultiplied RGB (the format has no alpha), .png is 8-bit straight alpha.
+// .pfm float premultiplied RGB (the format has no alpha), .png is 8-bit straight alpha with
+// the colours as rendered (no transfer curve applied; viewers show them as sRGB values).
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,14 +31,24 @@ class Image {
   const std::vector<float>& data() const { return rgba_; }
   std::size_t nanPixels() const;
 
-  // Write atomically (a temporary beside the target, then rename); throws InputError for an
-  // unknown extension or an unwritable path.
+  // Composite over an opaque background colour (premultiplied "over"): alpha becomes 1.
+  void compositeOver(double r, double g, double b);
+
+  // Write atomically (atomic_file.h); throws InputError for an unknown extension or an
+  // unwritable path, naming the system's reason.
   void write(const std::string& path) const;
-  static Image read(const std::string& path);  // float RGBA, premultiplied as stored
+  // Float RGBA, premultiplied as stored (OpenImageIO associates a PNG's alpha on reading);
+  // a header claiming more than kMaxImagePixels, or more pixels than a PFM holds, is refused
+  // before anything is allocated.
+  static Image read(const std::string& path);
+  // 8-bit straight alpha, rounded: the bytes a PNG holds.
+  std::vector<unsigned char> straightAlpha8() const;
+
+  static constexpr std::uint64_t kMaxImagePixels = 1ull << 28;
 
  private:
-  void writePfm(const std::string& tmp, const std::string& path) const;
-  void writeOiio(const std::string& tmp, const std::string& path, const std::string& ext) const;
+  std::string encodePfm() const;
+  void writeOiio(const std::string& path, const std::string& ext) const;
 
   int width_ = 0, height_ = 0;
   std::vector<float> rgba_;

@@ -2,10 +2,12 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "diagnostics.h"
 #include "error.h"
 
 namespace umvr::io {
@@ -13,12 +15,7 @@ namespace {
 
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
 
-std::string printable(std::string_view t) {
-  std::string s;
-  for (char c : t.substr(0, 40)) s += (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) ? '?' : c;
-  if (t.size() > 40) s += "...";
-  return s;
-}
+std::string printable(std::string_view t) { return printableText(t, 40); }
 
 }  // namespace
 
@@ -47,7 +44,10 @@ void appendBigF64(std::string& out, double v) {
 }
 
 TextReader::TextReader(std::string_view data, std::string source, char comment)
-    : data_(data), source_(std::move(source)), comment_(comment) {}
+    : data_(data), source_(std::move(source)), comment_(comment) {
+  // Editors on Windows start UTF-8 files with a byte-order mark; it is not part of the data.
+  pos_ = data_.size() - withoutByteOrderMark(data_).size();
+}
 
 void TextReader::skipBlanks(bool crossLines) {
   while (pos_ < data_.size()) {
@@ -112,7 +112,18 @@ double TextReader::real(const What& what) {
   if (digits.size() > 1 && digits[0] == '+') digits.remove_prefix(1);  // from_chars rejects '+'
   double v = 0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-  if (ec == std::errc::result_out_of_range) fail(what.str() + " '" + printable(t) + "' is out of range of a double");
+  if (ec == std::errc::result_out_of_range) {
+    // Below the smallest double (1e-400) is read as strtod rounds it (0 or a denormal), with a
+    // note; only a number too large for a double is refused.
+    const std::string text(digits);
+    const double tiny = std::strtod(text.c_str(), nullptr);
+    if (!(std::fabs(tiny) < 1.0)) fail(what.str() + " '" + printable(t) + "' is out of range of a double");
+    if (underflows_++ == 0)
+      note(source_ + ":" + std::to_string(tokenLine_) + ": " + what.str() + " '" + printable(t) +
+           "' is below the smallest double and was read as " + (tiny == 0 ? std::string("0") : "a denormal") +
+           "; later such numbers in this file are read the same way");
+    return tiny;
+  }
   if (ec != std::errc() || end != digits.data() + digits.size())
     fail("expected a number (" + what.str() + "), got '" + printable(t) + "'");
   if (!std::isfinite(v)) fail(what.str() + " '" + printable(t) + "' is not a finite number");
@@ -184,6 +195,7 @@ const char* TextReader::binary(std::uint64_t bytes, const What& what) {
 }
 
 void TextReader::fail(const std::string& what) const {
+  // inputError escapes the bytes of the file that `what` may quote.
   if (binarySeen_) throw inputError(source_, 0, "byte offset " + std::to_string(mark_) + ": " + what);
   throw inputError(source_, tokenLine_, what);
 }

@@ -1,4 +1,4 @@
-// Reading of loader input from an in-memory byte buffer: whitespace-separated tokens with
+// Reading of loader input from an in-memory byte buffer (a UTF-8 byte-order mark skipped): whitespace-separated tokens with
 // line numbers (text formats) and big-endian fields with byte offsets (binary formats).
 // Every failure is an InputError naming the source and the line or byte offset, so the
 // loaders never report "bad file" without saying where. Counts are checked against the
@@ -67,7 +67,8 @@ class TextReader {
   // The next token without consuming it; peekTokenOnLine looks only at the current line.
   std::string_view peekToken();
   std::string_view peekTokenOnLine();
-  // A finite floating-point number / an integer in [lo, hi].
+  // A finite floating-point number (one below the smallest double is read as 0 or a denormal,
+  // with a note) / an integer in [lo, hi].
   double real(const What& what);
   std::int64_t integer(const What& what, std::int64_t lo, std::int64_t hi);
   // The rest of the current line, raw (without '\r' and '\n'), and move past it.
@@ -98,6 +99,7 @@ class TextReader {
   std::size_t pos_ = 0, line_ = 1, tokenLine_ = 1;
   bool binarySeen_ = false, lineRecords_ = false;
   std::size_t mark_ = 0;
+  std::size_t underflows_ = 0;
 };
 
 }  // namespace umvr::io

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "diagnostics.h"
 #include "error.h"
 
 namespace umvr {
@@ -24,7 +25,7 @@ TransferFunction::TransferFunction(std::vector<TfPoint> points, const std::strin
 }
 
 TransferFunction TransferFunction::parse(const std::string& text, const std::string& source) {
-  std::istringstream in(text);
+  std::istringstream in{std::string(withoutByteOrderMark(text))};
   std::string line;
   std::vector<TfPoint> pts;
   std::size_t lineNo = 0;

@@ -339,7 +339,9 @@ def diff(umvr, a, b, thresholds=(1e-3, 1e-6), heatmap=None):
         Path(heatmap).parent.mkdir(parents=True, exist_ok=True)
         cmd += ["--heatmap", str(heatmap)]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
-    if p.returncode != 0:
+    # idiff-style status: 0 equal, 1 within --warn, 2 beyond --fail; the statistics are on
+    # stdout in every case, and only an error leaves stdout empty.
+    if p.returncode not in (0, 1, 2) or not p.stdout.strip():
         raise AccuracyError(f"umvr diff {a} {b}: {p.stderr.strip()}")
     d = json.loads(p.stdout)
     d["overBy"] = {o["threshold"]: o["pixels"] for o in d["over"]}
