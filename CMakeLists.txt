@@ -55,8 +55,14 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
-# Optional: reads .vtu files (algorithms/common/vtu_module.cpp).
-find_package(VTK 9 QUIET COMPONENTS CommonCore CommonDataModel IOXML)
+# Optional: reads .vtu files (algorithms/common/vtu_module.cpp) and, with UMVR_PEERS, the VTK
+# peer renderers (peers/vtk). One find_package for both: VTK's imported targets are made in the
+# scope of the first call, so its rendering dependencies (X11, GLEW) must be found there too.
+set(UMVR_VTK_COMPONENTS CommonCore CommonDataModel IOXML)
+if(UMVR_PEERS)
+  list(APPEND UMVR_VTK_COMPONENTS RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2)
+endif()
+find_package(VTK 9 QUIET COMPONENTS ${UMVR_VTK_COMPONENTS})
 include(GoogleTest)
 enable_testing()
 

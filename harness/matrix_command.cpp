@@ -241,7 +241,7 @@ int runMatrix(const MatrixArgs& a) {
       writeFileAtomic(path, result.dump(2) + "\n");
       return true;
     } catch (const InputError& e) {
-      stop = e.what();
+      stop = std::string("disk full or results folder not writable: ") + e.what();
       return false;
     }
   };

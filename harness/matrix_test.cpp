@@ -268,18 +268,18 @@ TEST_F(HarnessTest, MemoryLimitIsReportedAsOutOfMemory) {
 #if UMVR_SANITIZED
   GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: no RLIMIT_AS runs";
 #endif
-  // 300 MB of address space is less than umvr's libraries map before main (about 445 MB).
+  // A 4096² float RGBA image alone is 268 MB: more than the 200 MB of address space allowed.
   const std::string config = writeConfig({{"name", "oom"},
                                           {"algorithms", {"reference"}},
                                           {"datasets", {{{"name", "cube"}, {"mesh", "builtin:cube-2-tet5"}}}},
-                                          {"sizes", {8}},
+                                          {"sizes", {4096}},
                                           {"repeat", 1},
-                                          {"memoryLimitBytes", 300000000}});
+                                          {"memoryLimitBytes", 200000000}});
   const ChildResult r = matrix(config);
   EXPECT_EQ(r.exitCode, 1) << r.outputTail;
-  const json j = readJson(path("raw/oom/reference/cube/8.json"));
+  const json j = readJson(path("raw/oom/reference/cube/4096.json"));
   EXPECT_EQ(j["status"], "failed");
-  EXPECT_EQ(j["reason"].get<std::string>().rfind("out of memory under the memory limit of 300000000 B", 0), 0u)
+  EXPECT_EQ(j["reason"].get<std::string>().rfind("out of memory under the memory limit of 200000000 B", 0), 0u)
       << j["reason"];
   EXPECT_TRUE(j["outOfMemory"].get<bool>());
 }

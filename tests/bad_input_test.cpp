@@ -212,9 +212,9 @@ TEST_F(Cli, FullDiskLeavesNoImageAndSaysWhy) {
   const fs::path dir = fs::path(out_).parent_path();
   for (const char* ext : {".png", ".exr", ".pfm"}) {
     const std::string img = (dir / ("umvr_full_" + std::to_string(::getpid()) + ext)).string();
-    const CliRun r = runUmvr({"render", "--algorithm", "reference", "--mesh", "builtin:cube-3-tet5", "--size", "64x64",
+    const CliRun r = runUmvr({"render", "--algorithm", "reference", "--mesh", "builtin:cube-3-tet5", "--size", "128x128",
                               "--out", img},
-                             64);
+                             400);  // room for the one-line message on stderr, not for the image
     EXPECT_EQ(r.status, 2) << ext << ": " << r.err;
     EXPECT_NE(r.err.find("cannot write image: File too large"), std::string::npos) << ext << ": " << r.err;
     EXPECT_FALSE(fs::exists(img)) << ext;
@@ -224,10 +224,13 @@ TEST_F(Cli, FullDiskLeavesNoImageAndSaysWhy) {
 }
 
 TEST_F(Cli, OutputNamingADirectoryIsRefusedBeforeRendering) {
-  const std::string d = out_ + ".d";
-  fs::create_directories(d);
+  // Each directory carries its option's extension, so that only being a directory is wrong.
+  const std::string dOut = out_ + ".d.png", dStats = out_ + ".d.json";
+  fs::create_directories(dOut);
+  fs::create_directories(dStats);
   for (const char* option : {"--out", "--stats"}) {
     std::vector<std::string> args = render({});
+    const std::string d = std::string(option) == "--out" ? dOut : dStats;
     if (std::string(option) == "--out") args[8] = d;
     else args.insert(args.end(), {"--stats", d});
     const CliRun r = runUmvr(args);
@@ -236,10 +239,11 @@ TEST_F(Cli, OutputNamingADirectoryIsRefusedBeforeRendering) {
     EXPECT_EQ(r.err.find("Success"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out_));
   }
-  const CliRun run = runUmvr({"run", "--algorithm", "reference", "--mesh", "builtin:cube-3-tet5", "--out", d});
+  const CliRun run = runUmvr({"run", "--algorithm", "reference", "--mesh", "builtin:cube-3-tet5", "--out", dStats});
   EXPECT_EQ(run.status, 2) << run.err;
   EXPECT_EQ(run.err.find("Success"), std::string::npos) << run.err;
-  fs::remove_all(d);
+  fs::remove_all(dOut);
+  fs::remove_all(dStats);
 }
 
 // The image and its statistics are one result: no image without them.

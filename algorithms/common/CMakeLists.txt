@@ -36,5 +36,5 @@ endif()
 
 file(GLOB COMMON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(COMMON_TESTS)
-  umvr_test(common_test SOURCES ${COMMON_TESTS} LIBS umvr_common)
+  umvr_test(common_test SOURCES ${COMMON_TESTS} LIBS umvr_common umvr_oiio)  # image_test reads PNGs with OpenImageIO directly
 endif()

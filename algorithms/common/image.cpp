@@ -122,9 +122,9 @@ void Image::compositeOver(double r, double g, double b) {
 
 // Check the size a header claims before allocating for it: a small file must not make us
 // reserve gigabytes (the same cap as --size); an uncompressed PFM must hold every float.
-std::string checkImageHeader(const std::string& path, int w, int h, int nc) {
+static std::string checkImageHeader(const std::string& path, int w, int h, int nc) {
   const std::uint64_t pixels = std::uint64_t(std::max(w, 0)) * std::uint64_t(std::max(h, 0));
-  if (w <= 0 || h <= 0 || nc <= 0 || nc > 64 || pixels > kMaxImagePixels)
+  if (w <= 0 || h <= 0 || nc <= 0 || nc > 64 || pixels > Image::kMaxImagePixels)
     return "the header claims a " + std::to_string(w) + "x" + std::to_string(h) + " image of " + std::to_string(nc) +
            " channels (at most 2^28 pixels are read)";
   if (extensionOf(path) == ".pfm") {

@@ -1,8 +1,7 @@
 # The VTK peers (issue 14): built only when CMake finds VTK 9.1 (Debian: libvtk9-dev). Nothing
 # else links VTK: umvr reaches them through umvr-vtk-peer (harness/peer_dispatch.h).
-find_package(VTK 9.1 QUIET COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
-  RenderingVolume RenderingVolumeOpenGL2)
-if(NOT VTK_FOUND)
+# VTK is found once, in the top CMakeLists.txt (with the rendering components when UMVR_PEERS).
+if(NOT VTK_FOUND OR VTK_VERSION VERSION_LESS 9.1)
   message(STATUS "VTK 9.1 not found: the peers vtk-bunyk and vtk-zsweep are not built")
   return()
 endif()
