@@ -10,7 +10,7 @@ from collections import defaultdict
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from plot_common import COLOURS, DISPLAY, algo_key, fail, load_raw_runs, parse_args, pyplot, save  # noqa: E402
+from plot_common import COLOURS, DISPLAY, algo_key, fail, legend_outside, load_raw_runs, parse_args, pyplot, save  # noqa: E402
 
 
 def ratios(run):
@@ -55,12 +55,12 @@ def main():
                     xs.append(gi + (ai - (len(algos) - 1) / 2) * width)
                     ys.append(q[idx])
             ax.bar(xs, ys, width, color=COLOURS.get(a), label=DISPLAY.get(a, a))
-        ax.set_xticks(range(len(groups)), [f"{d}\n{s}²" for d, s in groups], fontsize=7)
-        ax.set_ylabel(name)
+        ax.set_xticks(range(len(groups)), [f"{d}\n{s}²" for d, s in groups], fontsize=8)
+        ax.set_ylabel(f"{name} (misses per access)")
         ax.set_title(name)
         ax.grid(True, axis="y", alpha=0.3)
-        ax.legend(fontsize=7)
-    fig.suptitle(f"cache miss ratios during the render ({' and '.join(sorted(sources))} counters)", fontsize=9)
+        legend_outside(ax)
+    fig.suptitle(f"cache miss ratios during the render ({' and '.join(sorted(sources))} counters)", fontsize=10)
     save(fig, args.out, "cache-miss-ratios")
 
 

@@ -42,9 +42,17 @@ def pyplot():
         import matplotlib.pyplot as plt
     except ImportError as e:
         fail(f"matplotlib missing ({e}); run `make deps` (python3-matplotlib)")
+    # Readable when a figure is shown at its saved size: nothing below 8 pt.
     plt.rcParams.update({"figure.dpi": 110, "savefig.bbox": "tight", "svg.hashsalt": "umvr",
-                         "svg.fonttype": "none", "font.size": 9, "figure.constrained_layout.use": True})
+                         "svg.fonttype": "none", "font.size": 10, "axes.titlesize": 10, "axes.labelsize": 10,
+                         "xtick.labelsize": 9, "ytick.labelsize": 9, "legend.fontsize": 8,
+                         "figure.constrained_layout.use": True})
     return plt
+
+
+def legend_outside(ax):
+    """A legend to the right of the axes, so that it never covers data."""
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
 
 
 def save(fig, out_dir, name):

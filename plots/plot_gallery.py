@@ -46,14 +46,14 @@ def main():
                 name = f"{a}.png" if kind == "gallery" else f"{a}-vs-reference.png"
                 p = images / ds / name
                 if a != "reference" and a not in vs or not p.is_file():
-                    ax.text(0.5, 0.5, "not rendered", ha="center", va="center", fontsize=7, transform=ax.transAxes)
+                    ax.text(0.5, 0.5, "not rendered", ha="center", va="center", fontsize=8, transform=ax.transAxes)
                 else:
                     img = mpimg.imread(p)
                     ax.set_facecolor("black")
                     ax.imshow(img, interpolation="nearest")
                     if a != "reference":
                         d = vs[a]
-                        ax.set_xlabel(f"max {d['maxAbs']:.2g}, >1e-3: {d['over1e-3']}", fontsize=7)
+                        ax.set_xlabel(f"max {d['maxAbs']:.2g}, >1e-3: {d['over1e-3']}", fontsize=8)
                 if r == 0:
                     ax.set_title(DISPLAY.get(a, a) + ("" if kind == "gallery" else " − reference"), fontsize=9)
                 if c == 0:

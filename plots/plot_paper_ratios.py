@@ -14,7 +14,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from plot_common import (COLOURS, DISPLAY, SOURCE_DIR, algo_key, fail, load_json, load_raw_runs,  # noqa: E402
-                         parse_args, pyplot, save)
+                         legend_outside, parse_args, pyplot, save)
 
 
 def paper_numbers(path):
@@ -96,7 +96,7 @@ def main():
             ax.set_ylabel(f"{measure}, % of VF-Ray")
             ax.set_title(f"{ds}: {measure}" + ("" if table else " (no paper numbers)"))
             ax.grid(True, which="both", alpha=0.3)
-            ax.legend(fontsize=6)
+            legend_outside(ax)
     save(fig, args.out, "paper-ratios")
 
 

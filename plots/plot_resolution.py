@@ -13,7 +13,7 @@ from collections import defaultdict
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from plot_common import COLOURS, DISPLAY, algo_key, fail, load_raw_runs, parse_args, pyplot, save  # noqa: E402
+from plot_common import COLOURS, DISPLAY, algo_key, fail, legend_outside, load_raw_runs, parse_args, pyplot, save  # noqa: E402
 
 
 def main():
@@ -48,16 +48,16 @@ def main():
             secs = [statistics.median([p["renderSeconds"] for p in pts[x]]) for x in xs]
             axt.plot(side, secs, "o-", color=colour, label=DISPLAY.get(algo, algo) + label[len(algo):])
         sides = sorted({int(round(r["pixels"] ** 0.5)) for r in rs})
-        for ax, title, unit in ((axm, "memory", "MiB"), (axt, "render time (median)", "s")):
+        for ax, title, unit in ((axm, "memory", "MiB"), (axt, "render time (median)", "seconds")):
             ax.set_xscale("log", base=2)
             ax.set_xticks(sides, [str(s) for s in sides])
             ax.minorticks_off()
             ax.set_yscale("log")
             ax.set_xlabel("image side (pixels, square images)")
-            ax.set_ylabel(unit)
+            ax.set_ylabel(f"{title} ({unit})")
             ax.set_title(f"{ds}: {title}")
             ax.grid(True, which="both", alpha=0.3)
-            ax.legend(fontsize=7)
+            legend_outside(ax)
         save(fig, args.out, f"resolution-{ds}")
         plt.close(fig)
         drawn += 1

@@ -77,7 +77,7 @@ def main():
                     alpha=0.6, label="Pareto front")
             if any(r[key] == 0 for r in rs):
                 ax.axhline(FLOOR, color="grey", lw=0.5, ls=":")
-                ax.text(ax.get_xlim()[0], FLOOR, " error 0", va="bottom", fontsize=7, color="grey")
+                ax.text(0.01, FLOOR, "error 0", va="bottom", fontsize=8, color="grey", transform=ax.get_yaxis_transform())
             ax.set_xscale("log")
             ax.set_yscale("log")
             # The times span about one decade: label 1-2-5 steps, not just the powers of ten.
@@ -85,7 +85,7 @@ def main():
             ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
             ax.xaxis.set_minor_formatter(NullFormatter())
             ax.set_xlabel(f"render {'CPU' if clock == 'cpu' else 'wall'} seconds (one thread, median)")
-            ax.set_ylabel(f"{label} vs reference+exact")
+            ax.set_ylabel(f"{label} vs reference+exact (RGBA, 0–1)")
             ax.set_title(f"{ds} at {rs[0]['size']}²: {label}")
             ax.grid(True, which="both", alpha=0.3)
     # One legend for the encodings.
