@@ -9,18 +9,26 @@ PY          = /usr/bin/python3
 # Debian packages the project needs (header, library and tool names as in Debian 12).
 DEB_PACKAGES = build-essential cmake git pkg-config clang libclang-rt-14-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libopenimageio-dev openimageio-tools \
-  libtet1.5-dev libcgal-dev libgmp-dev libmpfr-dev nlohmann-json3-dev libcli11-dev libfmt-dev \
+  libtet1.5-dev libcgal-dev libgmp-dev libmpfr-dev nlohmann-json3-dev libcli11-dev libfmt-dev libcurl4-openssl-dev \
   libtbb-dev valgrind python3 python3-matplotlib python3-numpy
 
 .PHONY: all deps build build-asan test test-asan run clean help
 
 all: build
 
+# Every target a user runs; the mk/*.mk ones are listed from their "#   make TARGET  what" header
+# lines (tests/make_help_test.sh checks that no .PHONY target is missing).
+HELP_INTERNAL = all accuracy-data accuracy-hardcases
 help:
 	@echo "make run        render the built-in default scene with every algorithm (results/run/)"
 	@echo "make test       build and run all tests (ctest)"
 	@echo "make test-asan  the tests under AddressSanitizer + UndefinedBehaviorSanitizer"
 	@echo "make deps       install the Debian packages the project needs"
+	@echo "make build      configure (build/, RelWithDebInfo) and build everything; JOBS=N"
+	@echo "make build-asan the Debug + ASan/UBSan build in build-asan/"
+	@echo "make clean      remove build/ and build-asan/"
+	@echo "make help       this list"
+	@sed -n 's/^#  *\(make [a-z][a-z0-9-]*\)/\1/p' $(sort $(wildcard mk/*.mk))
 
 # Install missing packages (apt-get update once); print the command when not root.
 deps:

@@ -2,7 +2,7 @@
 # validation (CGAL) and umvr-gen (TetGen, in gen/). Loaders live in algorithms/common.
 
 # Dataset building blocks that need no third-party mesher: 1:8 subdivision, stand-ins.
-add_library(umvr_datasets STATIC subdivide.cpp standin.cpp manifest.cpp hardcases/hardcases.cpp
+add_library(umvr_datasets STATIC subdivide.cpp standin.cpp manifest.cpp build_datasets.cpp hardcases/hardcases.cpp
             hardcases/hard_scenes_extra.cpp)
 target_link_libraries(umvr_datasets PUBLIC umvr_common nlohmann_json::nlohmann_json)
 
@@ -13,8 +13,10 @@ add_library(umvr_validate STATIC validate.cpp validate_json.cpp)
 target_link_libraries(umvr_validate PUBLIC umvr_common nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL)
 target_link_libraries(umvr PRIVATE umvr_validate)
 
-add_executable(umvr-data umvr_data_main.cpp)
-target_link_libraries(umvr-data PRIVATE umvr_datasets CLI11::CLI11)
+# Downloads (libcurl) only in umvr-data, so that umvr does not load it.
+find_package(CURL REQUIRED)
+add_executable(umvr-data umvr_data_main.cpp fetch.cpp)
+target_link_libraries(umvr-data PRIVATE umvr_datasets CLI11::CLI11 CURL::libcurl)
 set_target_properties(umvr-data PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 if(UMVR_GEN)

@@ -17,7 +17,7 @@ Vec3 vec3(const nlohmann::json& j, const std::string& what) {
 
 }  // namespace
 
-std::vector<DatasetSpec> loadManifest(const std::string& path) {
+std::vector<DatasetRecipe> loadManifest(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw inputError(path, 0, "cannot open the manifest");
   nlohmann::json root;
@@ -26,15 +26,15 @@ std::vector<DatasetSpec> loadManifest(const std::string& path) {
   } catch (const nlohmann::json::exception& e) {
     throw inputError(path, 0, std::string("not valid JSON: ") + e.what());
   }
-  std::vector<DatasetSpec> out;
+  std::vector<DatasetRecipe> out;
   try {
     for (const auto& e : root.at("datasets")) {
-      DatasetSpec s;
+      DatasetRecipe s;
       s.entry = e;
       s.name = e.at("name").get<std::string>();
       for (const auto& f : e.value("sources", nlohmann::json::array()))
         s.sources.push_back({f.at("path").get<std::string>(), f.at("sha256").get<std::string>(),
-                             f.value("url", std::string())});
+                             f.value("url", std::string()), f.value("bytes", std::uint64_t(0))});
       const auto& c = e.at("conversion");
       s.conversion = c.at("kind").get<std::string>();
       s.split = c.value("split", std::string("tet5"));
@@ -55,7 +55,7 @@ std::vector<DatasetSpec> loadManifest(const std::string& path) {
   return out;
 }
 
-BuiltDataset buildDataset(const DatasetSpec& s, const std::vector<std::string>& paths) {
+BuiltDataset buildDataset(const DatasetRecipe& s, const std::vector<std::string>& paths) {
   bool haveAll = s.conversion != "delta-standin" && paths.size() == s.sources.size();
   for (const auto& p : paths) haveAll &= !p.empty();
   BuiltDataset b;

@@ -1,4 +1,4 @@
-// datasets/manifest.json: what each dataset is made from and how (DESIGN.md §6), and the
+// datasets/manifest.json: what each dataset is made from and how (ARCHITECTURE.md §6), and the
 // conversion itself. Raw files are located by the caller (data_files.h); a dataset whose
 // sources are missing is built as a generated stand-in of the same size and named
 // `<name>-standin`.
@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,10 +21,11 @@ inline constexpr int kConverterVersion = 2;
 struct SourceFile {
   std::string path;    // relative to the raw data folder
   std::string sha256;
-  std::string url;     // public origin (recorded; this project never downloads)
+  std::string url;     // public origin: where `umvr-data fetch` downloads it from
+  std::uint64_t bytes = 0;  // 0 = not recorded
 };
 
-struct DatasetSpec {
+struct DatasetRecipe {
   std::string name;
   std::vector<SourceFile> sources;
   std::string conversion;        // plot3d | off-red | delta-standin
@@ -35,7 +37,7 @@ struct DatasetSpec {
   nlohmann::json entry;          // the manifest entry as written (part of the recipe)
 };
 
-std::vector<DatasetSpec> loadManifest(const std::string& path);
+std::vector<DatasetRecipe> loadManifest(const std::string& path);
 
 struct BuiltDataset {
   Mesh mesh;
@@ -46,6 +48,6 @@ struct BuiltDataset {
 
 // sourcePaths[i] is the verified path of spec.sources[i], or empty when it is missing; any
 // missing source makes the result a stand-in.
-BuiltDataset buildDataset(const DatasetSpec& spec, const std::vector<std::string>& sourcePaths);
+BuiltDataset buildDataset(const DatasetRecipe& spec, const std::vector<std::string>& sourcePaths);
 
 }  // namespace umvr

@@ -81,7 +81,7 @@ def main():
             d["name"], e["file"], "yes" if e["standin"] else "no", fmt(cells), "hexes" if j["hexes"] else "tets",
             fmt(j["vertices"]), fmt(j["faces"]), fmt(j["boundaryFaces"]), fmt(j["zeroVolumeCells"]),
             "yes" if v["valid"] else "NO", expText))
-    out += ["", "Faces are unique triangles (hex quads split in two, DESIGN.md §2); boundary faces are triangles of "
+    out += ["", "Faces are unique triangles (hex quads split in two, ARCHITECTURE.md §2); boundary faces are triangles of "
             "exactly one cell. Post's counts include its periodic seam as the paper's do. The Delta Wing row is "
             "a generated stand-in of the inferred 56×54×70 grid (no copy of the data exists here).", ""]
     text = "\n".join(out)

@@ -1,9 +1,9 @@
 # umvr_harness: scene building and result writing shared by umvr and umvr-bench.
-add_library(umvr_harness STATIC scene.cpp timed_frame.cpp footprint.cpp json_report.cpp commands.cpp run_args.cpp perf_counters.cpp
+add_library(umvr_harness STATIC scene.cpp dataset_scene.cpp timed_frame.cpp footprint.cpp json_report.cpp commands.cpp run_args.cpp perf_counters.cpp
   child_process.cpp cachegrind.cpp matrix_config.cpp)
 add_dependencies(umvr_harness umvr_version)
 target_include_directories(umvr_harness PUBLIC ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(umvr_harness PUBLIC umvr_algorithms nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(umvr_harness PUBLIC umvr_algorithms umvr_datasets nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # Every harness/*_command.cpp is one subcommand, compiled into the executable so that its
 # static registrar is kept.

@@ -6,6 +6,7 @@
 #include "../algorithms/common/image.h"
 #include "../algorithms/common/registry.h"
 #include "commands.h"
+#include "dataset_scene.h"
 #include "json_report.h"
 #include "scene.h"
 #include "timed_frame.h"
@@ -40,6 +41,7 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
     CountingResource memory;  // declared first: it must outlive the renderer's containers
     auto renderer = createRenderer(args->algorithm, Options::parse(args->options));
     renderer->setThreads(args->threads);
+    resolveDatasetName(args->scene);
     const Mesh mesh = loadSceneMesh(args->scene);
     if (mesh.cellType == CellType::Hex && !renderer->capabilities().hexes)
       throw InputError("--algorithm " + args->algorithm + ": does not render hexahedral meshes");
@@ -52,6 +54,7 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
       nlohmann::json j = {{"algorithm", args->algorithm},
                           {"mesh", mesh.label},
                           {"size", {view.imageWidth, view.imageHeight}},
+                          {"scene", sceneJson(args->scene, view, integrator)},
                           {"integrator", integratorName(integrator.kind())},
                           {"threads", args->threads},
                           {"prepareSeconds", frame.prepareSeconds},

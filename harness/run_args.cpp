@@ -45,14 +45,20 @@ std::vector<std::string> toArgv(const RunArgs& a) {
   add("--dir", s.dir);
   add("--up", s.up);
   add("--center", s.center);
-  if (s.width != 0) {
-    std::ostringstream w;
-    w.precision(17);
-    w << s.width;
-    add("--width", w.str());
-  }
+  // Zero is every number's default: left out.
+  auto addNumber = [&add](const std::string& flag, double x) {
+    if (x == 0) return;
+    std::ostringstream text;
+    text.precision(17);
+    text << x;
+    add(flag, text.str());
+  };
+  addNumber("--width", s.width);
+  addNumber("--azimuth", s.azimuthDeg);
+  addNumber("--elevation", s.elevationDeg);
   add("--tf", s.tf);
   add("--tf-range", s.tfRange);
+  if (s.tfUnitDistance != 1) addNumber("--tf-unit-distance", s.tfUnitDistance);
   add("--integrator", s.integrator);
   if (s.earlyTermination) v.push_back("--early-termination");
   for (const auto& o : a.options) add("--option", o);
@@ -87,8 +93,11 @@ nlohmann::json parametersJson(const RunArgs& a) {
           {"up", s.up},
           {"center", s.center},
           {"viewWidth", s.width},
+          {"azimuthDeg", s.azimuthDeg},
+          {"elevationDeg", s.elevationDeg},
           {"tf", s.tf},
           {"tfRange", s.tfRange},
+          {"tfUnitDistance", s.tfUnitDistance},
           {"integrator", s.integrator},
           {"earlyTermination", s.earlyTermination},
           {"threads", a.threads},

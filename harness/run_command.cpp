@@ -17,6 +17,7 @@
 #include "cachegrind.h"
 #include "child_process.h"
 #include "commands.h"
+#include "dataset_scene.h"
 #include "json_report.h"
 #include "perf_counters.h"
 #include "run_args.h"
@@ -191,7 +192,10 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* app = root.add_subcommand("run", "Measure one algorithm on one scene (one JSON result)");
   addRunOptions(*app, *args);
-  commands.emplace_back(app, [args]() { return runOne(*args); });
+  commands.emplace_back(app, [args]() {
+    resolveDatasetName(args->scene);
+    return runOne(*args);
+  });
 }
 
 const CommandRegistrar kRegistrar(20, "run", addRunCommand);

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "../algorithms/common/error.h"
+#include "../algorithms/common/orbit.h"
+#include "../algorithms/common/paraview_tf.h"
 #include "../algorithms/common/registry.h"
 #include "../algorithms/common/synthetic.h"
 
@@ -32,7 +34,10 @@ Vec3 parseVec(const std::string& text, const std::string& option) {
 }  // namespace
 
 void addMeshOptions(CLI::App& app, SceneArgs& a) {
-  app.add_option("--mesh", a.mesh, "Mesh file (.off, .vtk, .node/.ele, PLOT3D xyz with --q) or builtin:NAME")->required();
+  app.add_option("--mesh", a.mesh,
+                 "Mesh file (.off, .vtk, .node/.ele, PLOT3D xyz with --q), a dataset of datasets/manifest.json "
+                 "(blunt, post, spx, ...: built on demand, with its transfer function and view), or builtin:NAME")
+      ->required();
   app.add_option("--q", a.qFile, "PLOT3D solution (Q) file; makes --mesh a PLOT3D XYZ grid");
   app.add_option("--scalar", a.scalar, "VTK point array, or PLOT3D density|velocity|q0..q4");
   app.add_option("--split", a.split, "PLOT3D cells: 5 (5 tets per hex, default) or hex");
@@ -50,7 +55,14 @@ void addViewOptions(CLI::App& app, SceneArgs& a) {
   app.add_option("--up", a.up, "Up vector X,Y,Z (default 0,1,0, or 0,0,1 when looking along y)");
   app.add_option("--center", a.center, "View centre X,Y,Z (default: bounding box centre)");
   app.add_option("--width", a.width, "World units across the image (default: fitted with a 5% margin)");
-  app.add_option("--tf", a.tf, "Transfer function file (s r g b tau per line) or preset: default, gray, spike")
+  app.add_option("--azimuth", a.azimuthDeg,
+                 "Degrees to turn the view about --up around the centre, as vtkCamera::Azimuth (default 0)");
+  app.add_option("--elevation", a.elevationDeg,
+                 "Degrees to turn the view about its right axis after --azimuth, as vtkCamera::Elevation (default 0)");
+  app.add_option("--tf", a.tf, "Transfer function: a file (s r g b tau per line), a ParaView preset .json, or a preset: "
+                 "default, gray, spike (default: the dataset's, else 'default')");
+  app.add_option("--tf-unit-distance", a.tfUnitDistance,
+                 "ParaView .json only: its Scalar Opacity Unit Distance, in world units (tau = -ln(1-opacity)/D)")
       ->capture_default_str();
   app.add_option("--tf-range", a.tfRange, "Rescale the transfer function onto LO,HI");
   app.add_option("--integrator", a.integrator, "exact|psi512|psi1024|average|midpoint")->capture_default_str();
@@ -112,10 +124,13 @@ void parseSize(const std::string& text, int& w, int& h) {
 View buildView(const SceneArgs& a, const Mesh& mesh) {
   int w, h;
   parseSize(a.size, w, h);
-  const Vec3 dir = a.dir.empty() ? Vec3{0, 0, -1} : parseVec(a.dir, "--dir");
+  Vec3 dir = a.dir.empty() ? Vec3{0, 0, -1} : parseVec(a.dir, "--dir");
   Vec3 up{0, 1, 0};
   if (!a.up.empty()) up = parseVec(a.up, "--up");
   else if (length(dir) > 0 && length(cross(normalize(dir), up)) < 1e-6) up = {0, 0, 1};
+  if (!std::isfinite(a.azimuthDeg) || !std::isfinite(a.elevationDeg))
+    throw InputError("--azimuth/--elevation: must be finite numbers of degrees");
+  orbit(dir, up, a.azimuthDeg, a.elevationDeg);
   View v = fitView(mesh, dir, up, w, h);
   if (!a.center.empty()) v.center = parseVec(a.center, "--center");
   if (a.width != 0) v.width = a.width;
@@ -128,9 +143,11 @@ Integrator buildIntegrator(const SceneArgs& a, const Mesh& mesh) {
   const auto [sLo, sHi] = mesh.scalarRange();
   TransferFunction tf;
   bool isPreset = false;
-  for (const auto& p : TransferFunction::presetNames()) isPreset |= p == a.tf;
-  if (isPreset) tf = TransferFunction::preset(a.tf, sLo, sHi, mesh.bounds().diagonal());
-  else tf = TransferFunction::load(a.tf);
+  const std::string name = a.tf.empty() ? "default" : a.tf;
+  for (const auto& p : TransferFunction::presetNames()) isPreset |= p == name;
+  if (isPreset) tf = TransferFunction::preset(name, sLo, sHi, mesh.bounds().diagonal());
+  else if (std::filesystem::path(name).extension() == ".json") tf = loadParaViewPreset(name, a.tfUnitDistance);
+  else tf = TransferFunction::load(name);
   if (!a.tfRange.empty()) {
     const auto comma = a.tfRange.find(',');
     char *e1 = nullptr, *e2 = nullptr;
@@ -142,6 +159,27 @@ Integrator buildIntegrator(const SceneArgs& a, const Mesh& mesh) {
     tf = tf.rescaled(lo, hi);
   }
   return Integrator(kind, std::move(tf), a.earlyTermination);
+}
+
+nlohmann::json sceneJson(const SceneArgs& a, const View& v, const Integrator& integrator) {
+  auto vec = [](const Vec3& x) { return nlohmann::json::array({x.x, x.y, x.z}); };
+  nlohmann::json points = nlohmann::json::array();
+  for (const TfPoint& p : integrator.transferFunction().points()) points.push_back({p.s, p.r, p.g, p.b, p.tau});
+  return {{"view",
+           {{"dir", vec(v.dir)},
+            {"up", vec(v.up)},
+            {"center", vec(v.center)},
+            {"width", v.width},
+            {"imageSize", {v.imageWidth, v.imageHeight}},
+            {"projection", "orthographic"},
+            {"azimuthDeg", a.azimuthDeg},
+            {"elevationDeg", a.elevationDeg}}},
+          {"transferFunction",
+           {{"source", a.tf.empty() ? "default" : a.tf},
+            {"range", a.tfRange},
+            {"unitDistance", a.tfUnitDistance},
+            {"points", points}}},
+          {"scalar", a.scalar.empty() ? "the file's default" : a.scalar}};
 }
 
 }  // namespace umvr

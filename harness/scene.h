@@ -2,6 +2,7 @@
 // mesh, view, transfer function and integrator, and how to build them.
 #pragma once
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <optional>
 #include <string>
@@ -14,15 +15,17 @@
 namespace umvr {
 
 struct SceneArgs {
-  std::string mesh;        // path, or builtin:NAME (builtin:default, builtin:tunnel-16-tet5, ...)
+  std::string mesh;        // path, dataset name (dataset_scene.h) or builtin:NAME (builtin:default, ...)
   std::string qFile;       // PLOT3D Q file
   std::string scalar;      // VTK array / PLOT3D scalar
   std::string split = "5"; // PLOT3D: 5 or hex
   std::string size = "512x512";
   std::string dir, up, center;
   double width = 0;        // 0 = fitted
-  std::string tf = "default";  // preset name or file
+  double azimuthDeg = 0, elevationDeg = 0;  // turn dir/up as vtkCamera::Azimuth, then Elevation
+  std::string tf;          // preset name or file; empty: the dataset's, else "default"
   std::string tfRange;     // "LO,HI"
+  double tfUnitDistance = 1;  // ParaView preset (.json): its scalar opacity unit distance
   std::string integrator = "exact";
   bool earlyTermination = false;
 };
@@ -38,6 +41,9 @@ Mesh loadSceneMesh(const SceneArgs& args);
 void parseSize(const std::string& text, int& width, int& height);
 View buildView(const SceneArgs& args, const Mesh& mesh);
 Integrator buildIntegrator(const SceneArgs& args, const Mesh& mesh);
+// What a result records of the scene: the view as used (and the options it came from), the
+// transfer function's source and control points, and the scalar array asked for.
+nlohmann::json sceneJson(const SceneArgs& args, const View& view, const Integrator& integrator);
 
 // Built-in meshes: "default", or SHAPE-N-SPLIT with SHAPE in cube, tunnel, cavity,
 // components, ushape; N cells per axis; SPLIT in hex, tet5, tet6.

@@ -1,5 +1,7 @@
 # Datasets (issue 5, DESIGN.md §6): the paper's meshes, the hard-case scenes and Table 1.
-#   make datasets   build every dataset of datasets/manifest.json into datasets/data/ (no-op when up to date)
+#   make datasets   download missing raw files, then build datasets/manifest.json into datasets/data/
+#                   (downloads: datasets/downloads/, resumed, sha256-checked; NO_FETCH=1 skips them;
+#                   a no-op when up to date; stand-ins where raw files are still missing)
 #   make hardcases  write the hard-case scenes into datasets/data/hardcases/
 #   make table1     results/table1.md: the paper's Table 1 beside the measured counts
 UMVR_DATA_TOOL = $(BUILD)/bin/umvr-data
@@ -10,6 +12,8 @@ DATA_DIR       = datasets/data
 
 datasets: $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS) --target umvr-data umvr | grep -v -e '^\[' -e '^gmake' || true
+	@test -n "$(NO_FETCH)" || $(UMVR_DATA_TOOL) fetch --manifest datasets/manifest.json || \
+	  echo "datasets: some raw files could not be downloaded (what to fetch by hand is above); building stand-ins for them"
 	$(UMVR_DATA_TOOL) build --manifest datasets/manifest.json --out $(DATA_DIR)
 
 hardcases: $(BUILD)/CMakeCache.txt

@@ -12,3 +12,6 @@ umvr_test(bad_input_test SOURCES bad_input_test.cpp LIBS umvr_algorithms)
 target_compile_definitions(bad_input_test PRIVATE UMVR_BIN="$<TARGET_FILE:umvr>"
                            UMVR_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
 add_dependencies(bad_input_test umvr)
+
+# `make help` lists every target (a shell check of the Makefiles; needs make, not the build).
+add_test(NAME make_help COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/make_help_test.sh WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -13,16 +13,24 @@
 
 namespace umvr {
 
-std::string defaultRawDataDir() {
+std::string sourceDir() {
   const char* env = std::getenv("UMVR_SOURCE_DIR");
-  const std::string source = env && *env ? env : UMVR_SOURCE_DIR_DEFAULT;
-  return (std::filesystem::path(source) / ".." / "shared" / "datasets" / "raw").lexically_normal().string();
+  return env && *env ? env : UMVR_SOURCE_DIR_DEFAULT;
+}
+
+std::string defaultRawDataDir() {
+  return (std::filesystem::path(sourceDir()) / ".." / "shared" / "datasets" / "raw").lexically_normal().string();
+}
+
+std::string downloadCacheDir() {
+  return (std::filesystem::path(sourceDir()) / "datasets" / "downloads").lexically_normal().string();
 }
 
 std::optional<std::string> findRawFile(const std::string& relativePath, const std::string& sha256) {
   std::vector<std::string> dirs;
   if (const char* env = std::getenv("UMVR_DATA_DIR"); env && *env) dirs.emplace_back(env);
   dirs.push_back(defaultRawDataDir());
+  dirs.push_back(downloadCacheDir());
   std::string mismatch;
   for (const std::string& dir : dirs) {
     const std::filesystem::path p = std::filesystem::path(dir) / relativePath;

@@ -1,14 +1,22 @@
-// Raw input files the project does not generate (DESIGN.md §6): looked up in $UMVR_DATA_DIR,
-// then in <source dir>/../shared/datasets/raw, and accepted only when their sha256 matches.
+// Raw input files the project does not generate (ARCHITECTURE.md §6): looked up in
+// $UMVR_DATA_DIR, then in <source dir>/../shared/datasets/raw, then in the download cache
+// <source dir>/datasets/downloads (`umvr-data fetch`), and accepted only when their sha256
+// matches.
 #pragma once
 #include <optional>
 #include <string>
 
 namespace umvr {
 
-// <source dir>/../shared/datasets/raw, where the source dir is $UMVR_SOURCE_DIR when set
-// (ctest sets it) and otherwise the directory this build was configured from.
+// $UMVR_SOURCE_DIR when set (ctest sets it), otherwise the directory this build was
+// configured from.
+std::string sourceDir();
+
+// <source dir>/../shared/datasets/raw.
 std::string defaultRawDataDir();
+
+// <source dir>/datasets/downloads: where `umvr-data fetch` puts what it downloads (git-ignored).
+std::string downloadCacheDir();
 
 // Path of `relativePath` (e.g. "blunt/bluntfinxyz.bin") in the first directory that has it
 // with the given sha256 (lower-case hex); nullopt when no directory has the file. A file that

@@ -63,6 +63,11 @@ TEST(DataFiles, LookupOrderAndChecksum) {
     EXPECT_EQ(findRawFile("set/a.bin", abc), (root / "data" / "set" / "a.bin").string());
     EXPECT_EQ(fs::path(*findRawFile("set/b.bin", empty)), (root / "shared" / "datasets" / "raw" / "set" / "b.bin"));
     EXPECT_FALSE(findRawFile("set/c.bin", abc).has_value());
+    // The download cache comes last.
+    fs::create_directories(root / "src" / "datasets" / "downloads" / "set");
+    std::ofstream(root / "src" / "datasets" / "downloads" / "set" / "c.bin") << "abc";
+    EXPECT_EQ(fs::path(downloadCacheDir()), (root / "src" / "datasets" / "downloads").lexically_normal());
+    EXPECT_EQ(fs::path(*findRawFile("set/c.bin", abc)), (root / "src" / "datasets" / "downloads" / "set" / "c.bin"));
     try {
       findRawFile("set/a.bin", empty);
       ADD_FAILURE() << "a checksum mismatch must be an error";

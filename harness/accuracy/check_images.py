@@ -205,7 +205,7 @@ def verdicts(datasets):
                    f"tolerance {IDENTICAL_TOL:g}; {'bitwise identical' if bitwise else 'not bitwise identical'}.")
     if refs:
         worst = max(refs, key=lambda r: r[2]["maxAbs"])
-        out.append(f"Check (the same against the reference, DESIGN.md §4): "
+        out.append(f"Check (the same against the reference, ARCHITECTURE.md §4): "
                    f"{'HOLDS' if worst[2]['maxAbs'] <= IDENTICAL_TOL else 'DOES NOT HOLD'} — largest max abs difference "
                    f"{fmt(worst[2]['maxAbs'])} ({worst[1]} on {worst[0]}), tolerance {IDENTICAL_TOL:g}.")
         by_name = {e["name"]: e for e in datasets}
