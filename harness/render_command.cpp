@@ -8,6 +8,7 @@
 #include "../algorithms/common/image.h"
 #include "../algorithms/common/registry.h"
 #include "commands.h"
+#include "dataset_scene.h"
 #include "json_report.h"
 #include "scene.h"
 #include "timed_frame.h"
@@ -52,6 +53,7 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
     CountingResource memory;  // declared first: it must outlive the renderer's containers
     auto renderer = createRenderer(args->algorithm, Options::parse(args->options));
     renderer->setThreads(args->threads);
+    resolveDatasetName(args->scene);
     const Mesh mesh = loadSceneMesh(args->scene);
     if (mesh.cellType == CellType::Hex && !renderer->capabilities().hexes)
       throw InputError("--algorithm " + args->algorithm + ": does not render hexahedral meshes");
@@ -69,6 +71,7 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
                           {"cellNote", mesh.cellNote},
                           {"scalarNote", mesh.scalarNote},
                           {"size", {view.imageWidth, view.imageHeight}},
+                          {"scene", sceneJson(args->scene, view, integrator)},
                           {"integrator", integratorName(integrator.kind())},
                           {"threads", args->threads},
                           {"prepareSeconds", frame.prepareSeconds},
