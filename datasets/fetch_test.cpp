@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct ToolRun {
   int status;
   std::string output;
 };
@@ -51,10 +51,10 @@ class Fetch : public ::testing::Test {
   }
 
   // Run the tool with the lookup folders pointed into the test's own tree.
-  Run fetch(const std::string& manifestPath) {
+  ToolRun fetch(const std::string& manifestPath) {
     const std::string cmd = "env -u UMVR_DATA_DIR UMVR_SOURCE_DIR='" + (root_ / "src").string() + "' '" +
                             UMVR_DATA_TOOL + "' fetch --manifest '" + manifestPath + "' 2>&1";
-    Run r{0, ""};
+    ToolRun r{0, ""};
     FILE* p = popen(cmd.c_str(), "r");
     char buf[4096];
     while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
@@ -72,7 +72,7 @@ class Fetch : public ::testing::Test {
 TEST_F(Fetch, DownloadsVerifiesAndThenFindsItPresent) {
   std::ofstream(remote(), std::ios::binary) << "XXXXBBBB";
   const std::string m = manifest(url(), sha256Hex("XXXXBBBB"));
-  Run r = fetch(m);
+  ToolRun r = fetch(m);
   EXPECT_EQ(WEXITSTATUS(r.status), 0) << r.output;
   EXPECT_EQ(bytesOf(cached()), "XXXXBBBB");
   EXPECT_NE(r.output.find("100% of 8 bytes"), std::string::npos) << r.output;
@@ -87,7 +87,7 @@ TEST_F(Fetch, ResumesAPartialDownload) {
   std::ofstream(remote(), std::ios::binary) << "XXXXBBBB";
   fs::create_directories(cached().parent_path());
   std::ofstream(cached().string() + ".part", std::ios::binary) << "AAAA";
-  const Run r = fetch(manifest(url(), sha256Hex("AAAABBBB")));
+  const ToolRun r = fetch(manifest(url(), sha256Hex("AAAABBBB")));
   EXPECT_EQ(WEXITSTATUS(r.status), 0) << r.output;
   EXPECT_NE(r.output.find("resuming at byte 4"), std::string::npos) << r.output;
   EXPECT_EQ(bytesOf(cached()), "AAAABBBB");
@@ -96,7 +96,7 @@ TEST_F(Fetch, ResumesAPartialDownload) {
 
 TEST_F(Fetch, RefusesAWrongChecksumAndKeepsNothing) {
   std::ofstream(remote(), std::ios::binary) << "XXXXBBBB";
-  const Run r = fetch(manifest(url(), sha256Hex("something else")));
+  const ToolRun r = fetch(manifest(url(), sha256Hex("something else")));
   EXPECT_EQ(WEXITSTATUS(r.status), 1) << r.output;
   EXPECT_NE(r.output.find("expected " + sha256Hex("something else")), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(cached()));
@@ -105,7 +105,7 @@ TEST_F(Fetch, RefusesAWrongChecksumAndKeepsNothing) {
 
 TEST_F(Fetch, SaysWhatToDownloadByHandWhenOffline) {
   const std::string sha = sha256Hex("XXXXBBBB");
-  const Run r = fetch(manifest(url(), sha));  // the remote file does not exist
+  const ToolRun r = fetch(manifest(url(), sha));  // the remote file does not exist
   EXPECT_EQ(WEXITSTATUS(r.status), 1) << r.output;
   EXPECT_NE(r.output.find("download it by hand from " + url()), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("save it as " + cached().lexically_normal().string() + " (sha256 " + sha), std::string::npos)

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 
@@ -15,9 +16,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The manifest's vector as the command line would give it: shortest round-trip digits ("1,0,0").
 std::string vecText(const nlohmann::json& v) {
   std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ",") + nlohmann::json(x.get<double>()).dump();
+  for (const auto& x : v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, x.get<double>());
+    s += (s.empty() ? "" : ",") + std::string(buf, r.ptr);
+  }
   return s;
 }
 

@@ -1,3 +1,5 @@
+#   make perf [NATIVE=1] [PERF_SIZE=N]  results/perf.md: CPU ns and callgrind instructions per cell step
+#   make build-native                     the benchmark build (-march=native) in build-native/
 # Per-step cost (issue 11): `make perf` writes results/perf.md (harness/perf/perf_report.py):
 # every algorithm, one thread, psi1024, Blunt and SPX at PERF_SIZE (default 512), CPU time
 # and callgrind instructions per cell step. `make build-native` is the benchmark build
