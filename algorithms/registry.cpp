@@ -1,4 +1,4 @@
-// The registry: one explicit table of every algorithm (DESIGN.md §3).
+// The registry: one explicit table of every algorithm (ARCHITECTURE.md §3).
 #include "common/registry.h"
 
 #include "common/error.h"

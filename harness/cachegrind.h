@@ -1,4 +1,4 @@
-// Simulated cache misses for machines without hardware counters (DESIGN.md §5): the run is
+// Simulated cache misses for machines without hardware counters (ARCHITECTURE.md §5): the run is
 // repeated under valgrind's cache simulator and the result is labelled simulated.
 //
 // valgrind 3.19 (Debian 12) has no cachegrind client requests, so the render alone is

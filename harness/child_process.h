@@ -1,4 +1,4 @@
-// One child process with limits, measured from the parent (DESIGN.md §5): peak RSS comes from
+// One child process with limits, measured from the parent (ARCHITECTURE.md §5): peak RSS comes from
 // wait4's ru_maxrss, never from inside a long-lived process. The child leads its own process
 // group, which is killed as a whole on a time-out and after the child ends, and it dies with
 // the parent (PR_SET_PDEATHSIG), so that no valgrind or grandchild outlives the matrix.

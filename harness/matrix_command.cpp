@@ -1,4 +1,4 @@
-// umvr matrix CONFIG.json: the parent of the measured runs (DESIGN.md §5). Each cell is a
+// umvr matrix CONFIG.json: the parent of the measured runs (ARCHITECTURE.md §5). Each cell is a
 // fresh `umvr run` child; its peak RSS comes from wait4, and a load-only child per dataset is
 // the baseline. A cell that crashes, times out, runs out of memory or exits non-zero is
 // recorded as failed with the reason and the matrix goes on; results are written atomically

@@ -1,4 +1,4 @@
-// Trust tests for the measurement harness (DESIGN.md §5): the parent's wait4 peak RSS and the
+// Trust tests for the measurement harness (ARCHITECTURE.md §5): the parent's wait4 peak RSS and the
 // heap counter see a known allocation; crashing and timed-out children are recorded as
 // failed while the matrix goes on; a tiny matrix writes every field and a rerun skips it.
 // Failures are loud (issue 16): exit codes, validated configurations, no orphan processes

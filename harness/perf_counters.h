@@ -1,4 +1,4 @@
-// Hardware counters around the render only (DESIGN.md §5): cycles, instructions, L1D reads
+// Hardware counters around the render only (ARCHITECTURE.md §5): cycles, instructions, L1D reads
 // and read misses, LLC references and misses, through perf_event_open, counting the calling
 // thread and every thread it starts afterwards (inherit). Where the machine has no counters
 // (many VMs) `available()` is false with the reason, and no numbers are reported at all.

@@ -1,5 +1,5 @@
 // umvr run: one measured (algorithm, dataset, resolution, options) in this process, written
-// as one JSON object (DESIGN.md §5). `umvr matrix` runs it as a child and adds the peak RSS
+// as one JSON object (ARCHITECTURE.md §5). `umvr matrix` runs it as a child and adds the peak RSS
 // it reads from wait4; nothing here compares RSS inside the process.
 #include <unistd.h>
 

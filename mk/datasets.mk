@@ -1,4 +1,4 @@
-# Datasets (issue 5, DESIGN.md §6): the paper's meshes, the hard-case scenes and Table 1.
+# Datasets (issue 5, ARCHITECTURE.md §6): the paper's meshes, the hard-case scenes and Table 1.
 #   make datasets   download missing raw files, then build datasets/manifest.json into datasets/data/
 #                   (downloads: datasets/downloads/, resumed, sha256-checked; NO_FETCH=1 skips them;
 #                   a no-op when up to date; stand-ins where raw files are still missing)

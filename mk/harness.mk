@@ -1,4 +1,4 @@
-# Measurements (issue 6, DESIGN.md §5): the paper's Tables 2 and 3, cache misses, claims.
+# Measurements (issue 6, ARCHITECTURE.md §5): the paper's Tables 2 and 3, cache misses, claims.
 #   make reproduce-tables          the full paper matrix (harness/paper.json): hours
 #   make reproduce-tables QUICK=1  512^2 and 1024^2 on Blunt and SPX (harness/quick.json)
 #   make reproduce-tables MEDIUM=1 512^2 to 2048^2 on Blunt, SPX and Post (harness/medium.json): ~30 min

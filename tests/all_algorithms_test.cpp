@@ -49,7 +49,7 @@ TEST_P(EveryAlgorithm, ListedOptionsAreAccepted) {
 }
 
 // memory() is computed by the algorithm from its own containers; the CountingResource saw
-// every allocation. They must agree (DESIGN.md §5), after prepare and after a frame.
+// every allocation. They must agree (ARCHITECTURE.md §5), after prepare and after a frame.
 TEST_P(EveryAlgorithm, MemoryReportAgreesWithTheCountingResource) {
   const Mesh mesh = makeShape("tunnel", 6, GridSplit::Tet5);
   const View view = fitView(mesh, {-0.3, -0.4, -1}, {0, 1, 0}, 48, 48);

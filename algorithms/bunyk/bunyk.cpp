@@ -24,7 +24,7 @@
 // after a boundary exit go on with the next entry beyond it.
 //
 // Deviations from the paper (README.md has the measurements): triangular faces only (a hex
-// quad is split as DESIGN.md says, so a hex has 12 faces); the shared Integrator instead of
+// quad is split as ARCHITECTURE.md says, so a hex has 12 faces); the shared Integrator instead of
 // the paper's; per-pixel lists are contiguous arrays filled in two passes (count, fill)
 // rather than linked lists; edge functions are evaluated from the lower to the higher vertex
 // id so that faces sharing an edge agree; the default exit rule (exit=progress) takes a

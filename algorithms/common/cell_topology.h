@@ -1,7 +1,7 @@
 // Triangular faces of cells. Tet face k is opposite local vertex k, oriented outward for a
 // positively oriented tet. A hex (VTK order) has six quads, each split into two triangles
 // along the diagonal through its smallest global vertex index, so both cells sharing the
-// quad split it the same way (DESIGN.md §2).
+// quad split it the same way (ARCHITECTURE.md §2).
 #pragma once
 #include <array>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Premultiplied RGBA float image, row 0 at the top (DESIGN.md §2). Background is
+// Premultiplied RGBA float image, row 0 at the top (ARCHITECTURE.md §2). Background is
 // transparent black. Written by extension: .exr and .tif keep float premultiplied RGBA,
 // .pfm float premultiplied RGB (the format has no alpha), .png is 8-bit straight alpha with
 // the colours as rendered (no transfer curve applied; viewers show them as sRGB values).

@@ -1,4 +1,4 @@
-// The one ray integrator of the suite (DESIGN.md §2): emission–absorption (Max 1995),
+// The one ray integrator of the suite (ARCHITECTURE.md §2): emission–absorption (Max 1995),
 // front to back, shared and non-virtual. An algorithm reports each segment (length, scalar
 // at its front and back) and the integrator splits it at the transfer function's control
 // points, integrates each linear piece and composites it.

@@ -1,4 +1,4 @@
-// Heap truth for the memory comparison (DESIGN.md §5): every structure an algorithm builds
+// Heap truth for the memory comparison (ARCHITECTURE.md §5): every structure an algorithm builds
 // is allocated through a CountingResource under its own name, so that current and peak bytes
 // are known per structure, and memory() can be checked against what was really allocated.
 // Structures that exist only to produce a statistic (a histogram counter) are allocated from

@@ -10,7 +10,7 @@ namespace umvr {
 
 struct MeshInfo {
   std::uint64_t vertices = 0, tets = 0, hexes = 0;
-  std::uint64_t faces = 0;          // unique triangles (hex quads split as DESIGN.md §2)
+  std::uint64_t faces = 0;          // unique triangles (hex quads split as ARCHITECTURE.md §2)
   std::uint64_t boundaryFaces = 0;  // triangles of exactly one cell
   std::uint64_t nonManifoldFaces = 0;  // triangles of more than two cells
   std::uint64_t zeroVolumeCells = 0;

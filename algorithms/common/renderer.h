@@ -1,4 +1,4 @@
-// The renderer interface (DESIGN.md §3). Virtual calls happen once per frame, never per ray.
+// The renderer interface (ARCHITECTURE.md §3). Virtual calls happen once per frame, never per ray.
 #pragma once
 #include <string_view>
 

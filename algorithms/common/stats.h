@@ -1,4 +1,4 @@
-// What one frame did, summed over threads (DESIGN.md §3). Algorithm-specific figures go in
+// What one frame did, summed over threads (ARCHITECTURE.md §3). Algorithm-specific figures go in
 // `extra` under a stable name (e.g. "visibleFaces", "maxComputedFaces", "unitsInserted").
 #pragma once
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Piecewise-linear transfer function in data units (DESIGN.md §2): control points
+// Piecewise-linear transfer function in data units (ARCHITECTURE.md §2): control points
 // (s, r, g, b, tau) sorted by s, clamped outside their range. Colour is emitted, straight
 // (not premultiplied); tau is extinction per world unit.
 #pragma once

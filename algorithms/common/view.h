@@ -1,4 +1,4 @@
-// The one camera of the suite (DESIGN.md §2): orthographic, rays along `dir`. All ray
+// The one camera of the suite (ARCHITECTURE.md §2): orthographic, rays along `dir`. All ray
 // generation lives here; algorithms work in view space, where pixel (i, j)'s ray is the
 // point (i + 0.5, j + 0.5) and depth is the distance along `dir` in world units.
 #pragma once

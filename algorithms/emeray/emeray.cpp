@@ -1,6 +1,6 @@
 // EME-Ray — Enhanced Memory Efficient Ray-casting.
 // A. Pina, C. Bentes, R. Farias, "Memory Efficient and Robust Software Implementation of the
-// Raycast Algorithm", WSCG 2007 Full Papers Proceedings, pp. 209–216 (DESIGN.md §4).
+// Raycast Algorithm", WSCG 2007 Full Papers Proceedings, pp. 209–216 (ARCHITECTURE.md §4).
 //
 // ME-Ray without the face store: the traversal is ME-Ray's (algorithms/meray/ray_caster.h,
 // instantiated here with EmeRayFaceRecompute), and face parameters are recomputed every time

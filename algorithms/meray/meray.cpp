@@ -1,6 +1,6 @@
 // ME-Ray — Memory Efficient Ray-casting.
 // A. Pina, C. Bentes, R. Farias, "Memory Efficient and Robust Software Implementation of the
-// Raycast Algorithm", WSCG 2007 Full Papers Proceedings, pp. 209–216 (DESIGN.md §4).
+// Raycast Algorithm", WSCG 2007 Full Papers Proceedings, pp. 209–216 (ARCHITECTURE.md §4).
 //
 // Structures (all through the CountingResource, under these names):
 //   persistent (prepare, cell_adjacency.h)

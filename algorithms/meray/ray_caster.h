@@ -1,5 +1,5 @@
 // The traversal shared by ME-Ray and EME-Ray (Pina, Bentes, Farias 2007), which differ only
-// in the face store (DESIGN.md §4). RayCaster<FaceStore> is the whole renderer; FaceStore
+// in the face store (ARCHITECTURE.md §4). RayCaster<FaceStore> is the whole renderer; FaceStore
 // supplies face parameters:
 //
 //   static constexpr std::string_view kAlgorithm;      registry key

@@ -1,4 +1,4 @@
-// reference — the brute-force oracle (DESIGN.md §4). No connectivity: for each pixel ray,
+// reference — the brute-force oracle (ARCHITECTURE.md §4). No connectivity: for each pixel ray,
 // every cell whose projected bounding box holds the pixel centre (found through a 2-D bin
 // grid) is clipped against the ray; the segments are sorted by entry depth and integrated.
 // See reference.cpp for the structures and README.md for the deviations.

@@ -70,7 +70,7 @@
 //     the boundary when no other cell holds it); the paper does not say how it finds it.
 //   - A face slot is valid when the record it indexes names it back (sparse-set check), so
 //     clearing computedFaces is O(1) and needs no generation stamp per slot.
-//   - Hexahedra: quads split in two triangles (DESIGN.md §2); the exit is the nearest back
+//   - Hexahedra: quads split in two triangles (ARCHITECTURE.md §2); the exit is the nearest back
 //     triangle at or beyond the entry depth (a non-planar hex may hold two).
 //   - Double precision by default (the paper's own code is single precision; see
 //     --option precision=float).

@@ -36,7 +36,7 @@
 //  - Flushing visits a dirty list of the pixels with pending units instead of rescanning
 //    the screen region the projected faces covered.
 //  - Orthographic views only, double precision, one thread; faces are triangles (a hex
-//    quad split along the diagonal through its smallest vertex id, DESIGN.md §2).
+//    quad split along the diagonal through its smallest vertex id, ARCHITECTURE.md §2).
 #include "zsweep.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// zsweep — ZSweep cell projection (Farias, Mitchell, Silva 2000), DESIGN.md §4. A plane
+// zsweep — ZSweep cell projection (Farias, Mitchell, Silva 2000), ARCHITECTURE.md §4. A plane
 // sweeps the vertices in view-depth order, projecting each vertex's faces into per-pixel
 // intersection lists that are composited lazily. See zsweep.cpp for the structures and
 // README.md for the deviations from the paper and the measurements.

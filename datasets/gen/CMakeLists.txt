@@ -1,4 +1,4 @@
-# umvr-gen: the only target that links TetGen (AGPL, DESIGN.md §1).
+# umvr-gen: the only target that links TetGen (AGPL, ARCHITECTURE.md §1).
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 find_library(TETGEN_LIBRARY tet REQUIRED)
 add_executable(umvr-gen umvr_gen_main.cpp plc.cpp scalar_fields.cpp tetgen_mesher.cpp)

@@ -7,7 +7,7 @@
 // given an analytic scalar. Same arguments, same bytes: TetGen is deterministic and every
 // random number here comes from the seed.
 //
-// TetGen is AGPL: this executable is the only target that links it (DESIGN.md §1).
+// TetGen is AGPL: this executable is the only target that links it (ARCHITECTURE.md §1).
 #include <CLI/CLI.hpp>
 
 #include <chrono>

@@ -29,7 +29,7 @@ from accuracy_common import (SOURCE_DIR, AccuracyError, Notes, RenderResult, con
 
 DISPLAY = {"reference": "Reference", "vfray": "VF-Ray", "bunyk": "Bunyk", "meray": "ME-Ray", "emeray": "EME-Ray",
            "zsweep": "ZSweep"}
-IDENTICAL_TOL = 1e-6  # DESIGN.md §4: VF-Ray, ME-Ray, EME-Ray and the reference agree to 1e-6
+IDENTICAL_TOL = 1e-6  # ARCHITECTURE.md §4: VF-Ray, ME-Ray, EME-Ray and the reference agree to 1e-6
 
 
 def choose_size(umvr, ds, size, threads, budget, work, notes):
