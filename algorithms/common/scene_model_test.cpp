@@ -177,6 +177,18 @@ TEST(TransferFunction, RejectsBadFilesNamingTheLine) {
   EXPECT_EQ(message("zero 0 0 0 1\n").rfind("bad.tf:1:", 0), 0u);
   EXPECT_EQ(message("0 0 0 0 nan\n").rfind("bad.tf:1:", 0), 0u);
   EXPECT_EQ(message("# nothing\n").rfind("bad.tf:", 0), 0u);
+  EXPECT_EQ(message("0 0 0 0 1e400\n").rfind("bad.tf:1:", 0), 0u);
+  EXPECT_EQ(message("0 0 0 0 1x\n").rfind("bad.tf:1:", 0), 0u);
+}
+
+// Issue 16: a number below the smallest double is read as 0 (or a denormal), as the mesh
+// loaders read it, not refused.
+TEST(TransferFunction, ReadsAnUnderflowAsZero) {
+  const TransferFunction tf = TransferFunction::parse("0 1e-400 0 0 1\n1 1 1 1 1e-320\n", "tiny.tf");
+  ASSERT_EQ(tf.points().size(), 2u);
+  EXPECT_EQ(tf.points()[0].r, 0.0);
+  EXPECT_GT(tf.points()[1].tau, 0.0);  // 1e-320 is a denormal, not 0
+  EXPECT_LT(tf.points()[1].tau, 1e-300);
 }
 
 TEST(Memory, CountsPerStructureAndPeak) {

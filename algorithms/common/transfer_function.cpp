@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -26,6 +27,19 @@ TransferFunction::TransferFunction(std::vector<TfPoint> points, const std::strin
   }
 }
 
+namespace {
+
+// One number as the mesh loaders read it (text_reader.h): a value below the smallest double
+// (1e-400) is read as strtod rounds it, 0 or a denormal; one too large for a double becomes
+// infinite and is refused by the finiteness check below.
+bool parseNumber(const std::string& token, double& value) {
+  char* end = nullptr;
+  value = std::strtod(token.c_str(), &end);
+  return !token.empty() && end == token.c_str() + token.size();
+}
+
+}  // namespace
+
 TransferFunction TransferFunction::parse(const std::string& text, const std::string& source) {
   std::istringstream in{std::string(withoutByteOrderMark(text))};
   std::string line;
@@ -36,12 +50,13 @@ TransferFunction TransferFunction::parse(const std::string& text, const std::str
     if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
     std::istringstream ls(line);
     TfPoint p;
-    if (!(ls >> p.s)) {
-      std::string rest;
-      if (std::istringstream(line) >> rest) throw inputError(source, lineNo, "expected 's r g b tau', got '" + rest + "'");
-      continue;  // blank or comment line
+    std::string first;
+    if (!(ls >> first)) continue;  // blank or comment line
+    if (!parseNumber(first, p.s)) throw inputError(source, lineNo, "expected 's r g b tau', got '" + first + "'");
+    for (double* x : {&p.r, &p.g, &p.b, &p.tau}) {
+      std::string t;
+      if (!(ls >> t) || !parseNumber(t, *x)) throw inputError(source, lineNo, "expected 5 numbers 's r g b tau'");
     }
-    if (!(ls >> p.r >> p.g >> p.b >> p.tau)) throw inputError(source, lineNo, "expected 5 numbers 's r g b tau'");
     std::string extra;
     if (ls >> extra) throw inputError(source, lineNo, "unexpected '" + extra + "' after 5 numbers");
     for (double x : {p.s, p.r, p.g, p.b, p.tau})
