@@ -129,7 +129,12 @@ TEST_F(HarnessTest, KnownAllocationSeenByWait4RssAndHeapCounter) {
   const ChildResult some = run(bytes, "some.json");
   ASSERT_GT(none.peakRssBytes, 0u);
   const double rssDelta = double(some.peakRssBytes) - double(none.peakRssBytes);
+#if UMVR_SANITIZED
+  // AddressSanitizer touches one shadow byte per 8 bytes it poisons: 1/8 more resident memory.
+  EXPECT_NEAR(rssDelta, 1.125 * double(bytes), 0.03 * double(bytes));
+#else
   EXPECT_NEAR(rssDelta, double(bytes), 0.03 * double(bytes));
+#endif
   const json j = readJson(path("some.json"));
   EXPECT_EQ(j["heap"]["peakBytes"].get<std::uint64_t>(), bytes);
   EXPECT_EQ(j["heap"]["structures"]["selftest"]["peakBytes"].get<std::uint64_t>(), bytes);
