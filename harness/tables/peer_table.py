@@ -29,6 +29,19 @@ def warnings_in(stderr):
     return sum(1 for line in stderr.splitlines() if "Warning" in line or "ERROR" in line or "(WARN)" in line)
 
 
+def repo_relative(value):
+    """The result with paths inside the source tree written relative to it: committed results
+    name no folder of the machine that made them."""
+    root = str(SOURCE_DIR) + "/"
+    if isinstance(value, str):
+        return value.replace(root, "")
+    if isinstance(value, list):
+        return [repo_relative(v) for v in value]
+    if isinstance(value, dict):
+        return {k: repo_relative(v) for k, v in value.items()}
+    return value
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--umvr", help="umvr binary (default: $UMVR, else build/bin/umvr)")
@@ -88,7 +101,7 @@ def measure_cell(umvr, ds, size, args, work, results, notes):
             row.update({"renderSeconds": med, "renderCpuSeconds": j["renderCpuSeconds"]["median"],
                         "prepareSeconds": j["prepareSeconds"], "peakRssBytes": j["rss"]["peakBytes"],
                         "selfPeakRssBytes": j.get("selfPeakRssBytes"), "integrator": j["integrator"]})
-            write_atomic(raw, json.dumps(j, indent=2) + "\n")
+            write_atomic(raw, json.dumps(repo_relative(j), indent=2) + "\n")
             to_png(img, images / f"{algo}.png")
             if ref.ok:
                 d = diff(umvr, img, ref_img, heatmap=images / f"{algo}-vs-reference.png")
