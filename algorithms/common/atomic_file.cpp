@@ -26,6 +26,18 @@ void refuseDirectory(const std::string& path, const std::string& what) {
   if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) fail("", path, what, EISDIR);
 }
 
+// Make the temporary's bytes durable, then put it in place: a full disk shows at fsync or
+// close on some file systems, not at write.
+void syncCloseAndRename(int fd, const std::string& tmp, const std::string& path, const std::string& what) {
+  if (::fsync(fd) != 0) {
+    const int e = errno;
+    ::close(fd);
+    fail(tmp, path, what, e);
+  }
+  if (::close(fd) != 0) fail(tmp, path, what, errno);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) fail(tmp, path, what, errno);
+}
+
 }  // namespace
 
 void checkOutputPath(const std::string& path, const std::string& option) {
@@ -58,26 +70,14 @@ void writeFileAtomic(const std::string& path, std::string_view bytes, const std:
     }
     done += std::size_t(n);
   }
-  if (::fsync(fd) != 0) {
-    const int e = errno;
-    ::close(fd);
-    fail(tmp, path, what, e);
-  }
-  if (::close(fd) != 0) fail(tmp, path, what, errno);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) fail(tmp, path, what, errno);
+  syncCloseAndRename(fd, tmp, path, what);
 }
 
 void commitTemporary(const std::string& tmp, const std::string& path, const std::string& what) {
   refuseDirectory(path, what);
   const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) fail(tmp, path, what, errno);
-  if (::fsync(fd) != 0) {
-    const int e = errno;
-    ::close(fd);
-    fail(tmp, path, what, e);
-  }
-  if (::close(fd) != 0) fail(tmp, path, what, errno);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) fail(tmp, path, what, errno);
+  syncCloseAndRename(fd, tmp, path, what);
 }
 
 }  // namespace umvr
