@@ -18,7 +18,8 @@ nlohmann::json toJson(const FrameStats& s) {
                       {"faceCreationHistogram", s.faceCreationHistogram},
                       {"degenerateEvents", s.degenerateEvents},
                       {"unresolvedPixels", s.unresolvedPixels},
-                      {"nanPixels", s.nanPixels}};
+                      {"nanPixels", s.nanPixels},
+                      {"threads", s.threads}};
   j["extra"] = nlohmann::json::object();
   for (const auto& [k, v] : s.extra) j["extra"][k] = v;
   return j;

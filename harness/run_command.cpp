@@ -164,7 +164,8 @@ int runOne(const RunArgs& a) {
                {"imageWidth", view.imageWidth},
                {"imageHeight", view.imageHeight}};
   j["integrator"] = integratorName(integrator.kind());
-  j["threads"] = a.threads;
+  j["threads"] = stats.threads;  // what the renderer ran on, not what was asked
+  j["threadsRequested"] = a.threads;
   j["prepareSeconds"] = prepareSeconds;
   j["renderSeconds"] = timingJson(renderSeconds);
   j["renderCpuSeconds"] = timingJson(renderCpuSeconds);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "common/error.h"
 #include "common/hard_scenes.h"
@@ -110,6 +111,38 @@ TEST_P(EveryAlgorithm, HardScenes) {
     if (caps.robustDegeneracies) {
       EXPECT_LE(a.maxAbsDiff, 1e-6) << key << " on " << scene.name;
       EXPECT_EQ(a.stats.unresolvedPixels, 0u) << key << " on " << scene.name;
+    }
+  }
+}
+
+// --threads N splits the frame (rows or screen tiles that own their pixels) without changing
+// one bit of the image, on every hard scene; the stats say how many threads really ran, and
+// the memory report still agrees with the CountingResource (per-thread structures included).
+TEST_P(EveryAlgorithm, ImageIsTheSameForEveryThreadCount) {
+  const std::string key = GetParam();
+  for (const HardScene& scene : hardScenes(21)) {
+    if (scene.mesh.cellType == CellType::Hex && !createRenderer(key, Options{})->capabilities().hexes) continue;
+    const Integrator integrator(IntegratorKind::Psi1024, scene.tf);
+    Image one(scene.view.imageWidth, scene.view.imageHeight);
+    for (const int threads : {1, 2, 3}) {
+      CountingResource memory;
+      auto r = createRenderer(key, Options{});
+      r->setThreads(threads);
+      r->prepare(scene.mesh, memory);
+      Image image(scene.view.imageWidth, scene.view.imageHeight);
+      FrameStats stats;
+      r->render(scene.view, integrator, image, stats);
+      EXPECT_EQ(stats.threads, threads) << key << " on " << scene.name;
+      if (threads == 1) {
+        one = image;
+        continue;
+      }
+      ASSERT_EQ(image.data().size(), one.data().size());
+      EXPECT_EQ(std::memcmp(image.data().data(), one.data().data(), image.data().size() * sizeof(float)), 0) << key << " on " << scene.name << " with " << threads << " threads";
+      const MemoryReport report = r->memory();
+      EXPECT_NEAR(double(report.currentBytes()), double(memory.currentBytes()), 0.01 * memory.currentBytes() + 64)
+          << key << " on " << scene.name << " with " << threads << " threads";
+      EXPECT_GE(double(report.peakTotalBytes), 0.99 * memory.peakBytes() - 64) << key << " on " << scene.name;
     }
   }
 }

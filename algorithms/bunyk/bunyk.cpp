@@ -175,10 +175,10 @@ void BunykRenderer<Real>::render(const View& view, const Integrator& integrator,
 
   const BunykWalker<Real> walker(*mesh_, *topology_, fr, integrator, view.imageWidth, nearestOnly_);
   std::vector<FrameStats> perThread(static_cast<std::size_t>(threads()));
-  parallelFor(view.imageHeight, threads(), [&](int j, int t) {
+  stats.threads = parallelFor(view.imageHeight, threads(), [&](int j, int t) {
     FrameStats& s = perThread[std::size_t(t)];
     for (int i = 0; i < view.imageWidth; ++i) image.set(i, j, walker.trace(i, j, s));
-  }, 1);
+  });
   for (const auto& s : perThread) stats.add(s);
   stats.extra["boundaryFaces"] = double(topology_->boundaryFaces);
   stats.extra["faces"] = double(topology_->faces.size());

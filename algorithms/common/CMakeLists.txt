@@ -7,7 +7,8 @@ add_library(umvr_common STATIC
 # The raw-data lookup falls back to the configured source tree when UMVR_SOURCE_DIR is unset.
 set_source_files_properties(data_files.cpp PROPERTIES COMPILE_DEFINITIONS "UMVR_SOURCE_DIR_DEFAULT=\"${PROJECT_SOURCE_DIR}\"")
 target_include_directories(umvr_common PUBLIC ${PROJECT_SOURCE_DIR}/algorithms)
-target_link_libraries(umvr_common PUBLIC umvr_oiio Threads::Threads)
+find_package(TBB REQUIRED)
+target_link_libraries(umvr_common PUBLIC umvr_oiio Threads::Threads TBB::tbb)
 
 file(GLOB COMMON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(COMMON_TESTS)

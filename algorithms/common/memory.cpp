@@ -1,5 +1,6 @@
 #include "memory.h"
 
+#include <algorithm>
 #include <new>
 
 namespace umvr {
@@ -71,6 +72,18 @@ const MemoryEntry* MemoryReport::find(const std::string& name) const {
   for (const auto& e : entries)
     if (e.name == name) return &e;
   return nullptr;
+}
+
+void mergeMemoryEntries(std::vector<MemoryEntry>& into, const std::vector<MemoryEntry>& more) {
+  for (const MemoryEntry& m : more) {
+    auto same = std::find_if(into.begin(), into.end(), [&](const MemoryEntry& e) { return e.name == m.name; });
+    if (same == into.end()) {
+      into.push_back(m);
+    } else {
+      same->currentBytes += m.currentBytes;
+      same->peakBytes += m.peakBytes;
+    }
+  }
 }
 
 }  // namespace umvr

@@ -75,6 +75,11 @@ struct MemoryReport {
   const MemoryEntry* find(const std::string& name) const;
 };
 
+// Add `more` into `into`: an entry of the same name adds its bytes (a per-thread structure
+// is reported once, for all threads; its peak is the sum of the threads' peaks, an upper
+// bound), a new name is appended.
+void mergeMemoryEntries(std::vector<MemoryEntry>& into, const std::vector<MemoryEntry>& more);
+
 // Bytes a pmr container holds from its resource, for memory() implementations.
 template <class Vec>
 std::uint64_t capacityBytes(const Vec& v) {

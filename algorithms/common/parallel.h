@@ -1,26 +1,82 @@
-// Split [0, n) into interleaved chunks over `threads` threads; f(index, thread).
+// The split of a frame over threads, shared by every renderer (oneTBB underneath). The work
+// is cut into pieces whose result does not depend on which thread runs them or in which
+// order (rows, or screen tiles that own their pixels), so the image is the same for every
+// thread count. `thread` is a dense index in [0, threads) unique among the calls running at
+// once, for indexing per-thread structures allocated before the frame.
 #pragma once
-#include <atomic>
-#include <thread>
-#include <vector>
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "view.h"
 
 namespace umvr {
 
-template <class F>
-void parallelFor(int n, int threads, F&& f, int chunk = 4) {
-  if (threads <= 1 || n <= chunk) {
-    for (int i = 0; i < n; ++i) f(i, 0);
-    return;
+// The image cut into tiles of tileWidth × tileHeight pixels, row-major (edge tiles are
+// smaller).
+class TileGrid {
+ public:
+  TileGrid(int imageWidth, int imageHeight, int tileWidth, int tileHeight)
+      : width_(imageWidth), height_(imageHeight), tileWidth_(std::max(1, tileWidth)),
+        tileHeight_(std::max(1, tileHeight)), columns_((imageWidth + tileWidth_ - 1) / tileWidth_),
+        rows_((imageHeight + tileHeight_ - 1) / tileHeight_) {}
+  TileGrid(int imageWidth, int imageHeight, int tileSize) : TileGrid(imageWidth, imageHeight, tileSize, tileSize) {}
+  // The whole image as one tile (the one-thread case of the tiled renderers).
+  static TileGrid whole(int imageWidth, int imageHeight) {
+    return TileGrid(imageWidth, imageHeight, imageWidth, imageHeight);
   }
-  std::atomic<int> next{0};
-  auto work = [&](int t) {
-    for (int start; (start = next.fetch_add(chunk)) < n;)
-      for (int i = start; i < std::min(n, start + chunk); ++i) f(i, t);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& th : pool) th.join();
+
+  // The tiles for a frame on `threads` threads: the whole image for one thread, else square
+  // tiles of at most maxTileSize, about eight per thread or more (for balance).
+  static TileGrid forThreads(int imageWidth, int imageHeight, int threads, int maxTileSize) {
+    if (threads <= 1) return whole(imageWidth, imageHeight);
+    const double perTile = double(imageWidth) * double(imageHeight) / (8.0 * threads);
+    const int side = std::clamp(int(std::ceil(std::sqrt(perTile))), 1, std::max(1, maxTileSize));
+    return TileGrid(imageWidth, imageHeight, side);
+  }
+
+  int count() const { return columns_ * rows_; }
+  PixelRange tile(int k) const {
+    const int ci = k % columns_, cj = k / columns_;
+    return {ci * tileWidth_, std::min(width_, (ci + 1) * tileWidth_) - 1, cj * tileHeight_,
+            std::min(height_, (cj + 1) * tileHeight_) - 1};
+  }
+  int tileWidth() const { return tileWidth_; }
+  int tileHeight() const { return tileHeight_; }
+
+ private:
+  int width_, height_, tileWidth_, tileHeight_, columns_, rows_;
+};
+
+// Threads a frame of `pieces` independent pieces runs on: no more than there are pieces.
+inline int threadsFor(int pieces, int threads) { return std::max(1, std::min(threads, pieces)); }
+
+// f(piece, thread) for every piece in [0, n), on threadsFor(n, threads) threads (the calling
+// thread alone when that is one). Returns the thread count used.
+template <class F>
+int parallelFor(int n, int threads, F&& f) {
+  const int used = threadsFor(n, threads);
+  if (used == 1) {
+    for (int k = 0; k < n; ++k) f(k, 0);
+    return 1;
+  }
+  tbb::task_arena arena(used);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 1), [&](const tbb::blocked_range<int>& r) {
+      const int thread = tbb::this_task_arena::current_thread_index();
+      for (int k = r.begin(); k != r.end(); ++k) f(k, thread);
+    }, tbb::simple_partitioner());
+  });
+  return used;
+}
+
+// f(tile, thread) for every tile of `grid`; returns the thread count used.
+template <class F>
+int parallelTiles(const TileGrid& grid, int threads, F&& f) {
+  return parallelFor(grid.count(), threads, [&](int k, int thread) { f(grid.tile(k), thread); });
 }
 
 }  // namespace umvr

@@ -18,6 +18,7 @@ void FrameStats::add(const FrameStats& o) {
   degenerateEvents += o.degenerateEvents;
   unresolvedPixels += o.unresolvedPixels;
   nanPixels += o.nanPixels;
+  threads = std::max(threads, o.threads);
   for (const auto& [k, v] : o.extra) {
     // Names starting with "max" combine by maximum, the rest by sum.
     if (k.rfind("max", 0) == 0) extra[k] = std::max(extra[k], v);

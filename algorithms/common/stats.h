@@ -17,6 +17,7 @@ struct FrameStats {
   std::uint64_t degenerateEvents = 0;   // exactly-zero predicates resolved by perturbation
   std::uint64_t unresolvedPixels = 0;   // rays that lost their way (walk could not continue)
   std::uint64_t nanPixels = 0;
+  int threads = 1;                      // render threads the frame really ran on
   std::map<std::string, double> extra;
 
   void add(const FrameStats& o);

@@ -15,7 +15,7 @@
 //
 // Deviations from the paper: those of ME-Ray (meray.cpp): degeneracies resolved by the exact
 // perturbed predicate rather than through the Use_Sets, quads as two triangles, the neighbour
-// array holding the neighbour's face index, one thread.
+// array holding the neighbour's face index; with --threads N, tiles of pixels (ME-Ray's).
 #include "emeray.h"
 
 #include "../meray/ray_caster.h"

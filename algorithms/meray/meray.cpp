@@ -24,7 +24,7 @@
 //     triangle; the paper intersects quads.
 //   - The face neighbour stores the neighbour's own face index as well (same 4 bytes), so the
 //     walk knows its entry triangle.
-//   - One thread (the face store is shared by all rays of a frame).
+//   - Threads (--threads N): tiles of pixels, one face store per thread (README.md, Threads).
 #include "meray.h"
 
 #include "face_store.h"

@@ -9,6 +9,8 @@
 //   FaceParams<double> or const&  params(cellFace, acrossCellFace, tri, FrameStats&)
 //   void endFrame(FrameStats&)
 //   std::uint64_t bytes() const, framePeakBytes() const; void addMemory(vector<MemoryEntry>&)
+// With --threads N the pixels are cut into tiles and each thread has its own FaceStore (so a
+// store is never shared between threads); the entry lists use thread 0's.
 //
 // Per frame: project the vertices ("viewVertices", 24 B/vertex), build the per-pixel entry
 // lists (entry_lists.h), then for each pixel and each entry in depth order walk the cells: the
@@ -25,9 +27,11 @@
 #include <memory_resource>
 #include <stdexcept>
 #include <string_view>
+#include <vector>
 
 #include "../common/face_params.h"
 #include "../common/options.h"
+#include "../common/parallel.h"
 #include "../common/renderer.h"
 #include "cell_adjacency.h"
 #include "discard_resize.h"
@@ -42,17 +46,18 @@ class RayCaster final : public Renderer {
   explicit RayCaster(Options& options) : config_(FaceStore::takeOptions(options)) {}
 
   std::string_view name() const override { return FaceStore::kAlgorithm; }
-  Capabilities capabilities() const override { return {true, true, true, false}; }
+  Capabilities capabilities() const override { return {true, true, true, true}; }
 
   void prepare(const Mesh& mesh, CountingResource& memory) override {
-    store_.reset();
+    stores_.clear();
     frame_.reset();
     adjacency_.reset();
     mesh_ = &mesh;
     adjacency_ = std::make_unique<CellAdjacency>(mesh, memory);
     frame_ = std::make_unique<Frame>(memory);
-    store_ = std::make_unique<FaceStore>(memory, config_);
-    peakTotalBytes_ = adjacency_->bytes() + store_->bytes();
+    memory_ = &memory;
+    stores_.push_back(std::make_unique<FaceStore>(memory, config_));
+    peakTotalBytes_ = adjacency_->bytes() + stores_[0]->bytes();
     peakViewVertexBytes_ = peakEntryBytes_ = peakOffsetBytes_ = 0;
   }
 
@@ -71,7 +76,12 @@ class RayCaster final : public Renderer {
     r.entries.push_back({"viewVertices", Lifetime::PerFrame, capacityBytes(frame_->viewVertices), peakViewVertexBytes_});
     r.entries.push_back({"pixelEntryOffsets", Lifetime::PerFrame, capacityBytes(frame_->lists.offsets), peakOffsetBytes_});
     r.entries.push_back({"pixelEntries", Lifetime::PerFrame, capacityBytes(frame_->lists.entries), peakEntryBytes_});
-    store_->addMemory(r.entries);
+    // Per-thread stores appear once, under their names, with the bytes of all threads.
+    for (const auto& store : stores_) {
+      std::vector<MemoryEntry> mine;
+      store->addMemory(mine);
+      mergeMemoryEntries(r.entries, mine);
+    }
     r.peakTotalBytes = peakTotalBytes_;
     return r;
   }
@@ -91,26 +101,41 @@ class RayCaster final : public Renderer {
     resizeDiscarding(frame_->viewVertices, mesh.points.size());
     projectVertices<double>(camera, mesh, frame_->viewVertices);
     const std::size_t cellFaces = mesh.cellCount() * kFaces;
-    store_->beginFrame(FaceContext{frame_->viewVertices.data(), mesh.scalars.data()}, cellFaces);
+    // One face store per thread (tiles of pixels; README.md says why not one shared store).
+    const TileGrid grid = TileGrid::forThreads(width, height, threads(), kTileSize);
+    const int threadCount = threadsFor(grid.count(), threads());
+    while (int(stores_.size()) < threadCount) stores_.push_back(std::make_unique<FaceStore>(*memory_, config_));
+    const FaceContext ctx{frame_->viewVertices.data(), mesh.scalars.data()};
+    for (int t = 0; t < threadCount; ++t) stores_[std::size_t(t)]->beginFrame(ctx, cellFaces);
     buildEntryLists<kFaces>(mesh, adjacency_->neighbours.data(), frame_->viewVertices.data(), width, height,
-                            frame_->lists, *store_, stats);
+                            frame_->lists, *stores_[0], stats);
 
     const std::uint32_t* offsets = frame_->lists.offsets.data();
     const PixelEntry* entries = frame_->lists.entries.data();
     const std::uint64_t stepLimit = 2 * std::uint64_t(mesh.cellCount()) + 64;
-    for (int j = 0; j < height; ++j)
-      for (int i = 0; i < width; ++i) {
-        const std::size_t pixel = std::size_t(j) * width + i;
-        const PixelEntry* b = entries + offsets[pixel];
-        const PixelEntry* e = entries + offsets[pixel + 1];
-        if (b == e) continue;
-        ++stats.rays;
-        Rgba px;
-        if (!traceRay<kFaces>(Camera::pixelCenter(i, j), b, e, stepLimit, integrator, px, stats))
-          ++stats.unresolvedPixels;
-        image.set(i, j, px);
-      }
-    store_->endFrame(stats);
+    std::vector<FrameStats> perThread(std::size_t(threadCount), FrameStats{});
+    stats.threads = parallelTiles(grid, threadCount, [&](const PixelRange& tile, int t) {
+      FrameStats& ts = perThread[std::size_t(t)];
+      FaceStore& store = *stores_[std::size_t(t)];
+      for (int j = tile.j0; j <= tile.j1; ++j)
+        for (int i = tile.i0; i <= tile.i1; ++i) {
+          const std::size_t pixel = std::size_t(j) * width + i;
+          const PixelEntry* b = entries + offsets[pixel];
+          const PixelEntry* e = entries + offsets[pixel + 1];
+          if (b == e) continue;
+          ++ts.rays;
+          Rgba px;
+          if (!traceRay<kFaces>(Camera::pixelCenter(i, j), b, e, stepLimit, integrator, store, px, ts))
+            ++ts.unresolvedPixels;
+          image.set(i, j, px);
+        }
+    });
+    for (const FrameStats& ts : perThread) stats.add(ts);
+    std::uint64_t storePeakBytes = 0;
+    for (int t = 0; t < threadCount; ++t) {
+      stores_[std::size_t(t)]->endFrame(stats);
+      storePeakBytes += stores_[std::size_t(t)]->framePeakBytes();
+    }
     stats.nanPixels = image.nanPixels();
     stats.extra["entries"] += double(frame_->lists.entries.size());
     stats.extra["maxEntriesPerPixel"] = std::max(stats.extra["maxEntriesPerPixel"], double(frame_->lists.maxPerPixel));
@@ -121,17 +146,16 @@ class RayCaster final : public Renderer {
     peakOffsetBytes_ = std::max(peakOffsetBytes_, capacityBytes(frame_->lists.offsets));
     peakEntryBytes_ = std::max(peakEntryBytes_, capacityBytes(frame_->lists.entries));
     peakTotalBytes_ = std::max(peakTotalBytes_, adjacency_->bytes() + capacityBytes(frame_->viewVertices) +
-                                                    frame_->lists.bytes() + store_->framePeakBytes());
+                                                    frame_->lists.bytes() + storePeakBytes);
   }
 
   // Walk one pixel's ray through its entry list; false when it lost its way.
   template <int kFaces>
   bool traceRay(P2 p, const PixelEntry* entry, const PixelEntry* end, std::uint64_t stepLimit,
-                const Integrator& integrator, Rgba& px, FrameStats& stats) {
+                const Integrator& integrator, FaceStore& store, Rgba& px, FrameStats& stats) {
     const Mesh& mesh = *mesh_;
     const std::uint32_t* neighbours = adjacency_->neighbours.data();
     const ViewPoint<double>* vv = frame_->viewVertices.data();
-    FaceStore& store = *store_;
     bool resolved = true;
     auto hit = [&](const Tri& t) {
       return triangleHit(t[0], P2{vv[t[0]].u, vv[t[0]].v}, t[1], P2{vv[t[1]].u, vv[t[1]].v}, t[2],
@@ -214,11 +238,16 @@ class RayCaster final : public Renderer {
     return resolved;
   }
 
+  // Largest square tile of pixels handed to a thread: small enough to balance, big enough
+  // that a tile's rays share most of their faces in the thread's store.
+  static constexpr int kTileSize = 32;
+
   typename FaceStore::Config config_;
   const Mesh* mesh_ = nullptr;
+  CountingResource* memory_ = nullptr;
   std::unique_ptr<CellAdjacency> adjacency_;
   std::unique_ptr<Frame> frame_;
-  std::unique_ptr<FaceStore> store_;
+  std::vector<std::unique_ptr<FaceStore>> stores_;  // one per thread that ran
   std::uint64_t peakTotalBytes_ = 0;
   std::uint64_t peakViewVertexBytes_ = 0, peakOffsetBytes_ = 0, peakEntryBytes_ = 0;
 };

@@ -159,9 +159,9 @@ Rgba ReferenceRenderer::tracePixel(const Integrator& integ, int i, int j, FrameS
 void ReferenceRenderer::render(const View& view, const Integrator& integ, Image& image, FrameStats& stats) {
   beginFrame(view);
   std::vector<FrameStats> perThread(static_cast<std::size_t>(threads()));
-  parallelFor(height_, threads(), [&](int j, int t) {
+  stats.threads = parallelFor(height_, threads(), [&](int j, int t) {
     for (int i = 0; i < width_; ++i) image.set(i, j, tracePixel(integ, i, j, perThread[std::size_t(t)]));
-  }, 1);
+  });
   for (const auto& s : perThread) stats.add(s);
   stats.nanPixels = image.nanPixels();
 }

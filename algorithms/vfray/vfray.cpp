@@ -84,9 +84,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "../common/cell_topology.h"
 #include "../common/face_params.h"
+#include "../common/parallel.h"
 #include "../common/use_set.h"
 #include "vfray_structures.h"
 #include "vfray_walk.h"
@@ -109,7 +111,7 @@ class VfRay final : public Renderer {
   explicit VfRay(bool neighbours) : useNeighbours_(neighbours) {}
 
   std::string_view name() const override { return "vfray"; }
-  Capabilities capabilities() const override { return {true, true, true, false}; }
+  Capabilities capabilities() const override { return {true, true, true, true}; }
   void prepare(const Mesh& mesh, CountingResource& memory) override;
   void render(const View& view, const Integrator& integrator, Image& image, FrameStats& stats) override;
   MemoryReport memory() const override;
@@ -126,35 +128,61 @@ class VfRay final : public Renderer {
     UseSet useSet;
     TrackedVector<std::uint32_t> faceSlots, boundaryFaces, neighbours;
   };
+  // What each render thread owns: its computedFaces and its overflow store.
+  struct Lane {
+    explicit Lane(CountingResource& m) : pixelPieces(m.named("pixelPieces")), computedFaces(m.named("computedFaces")) {}
+    TrackedVector<StoredPiece<Real>> pixelPieces;
+    TrackedVector<ComputedFace<Real>> computedFaces;
+    std::uint64_t bytes() const { return pixelPieces.bytes() + computedFaces.bytes(); }
+    // Bytes held at the lane's worst moment beyond what it holds now (growth transients).
+    std::uint64_t transientBytes() const {
+      return std::max(pixelPieces.peakBytes - pixelPieces.bytes(), computedFaces.peakBytes - computedFaces.bytes());
+    }
+  };
   struct Frame {
     explicit Frame(CountingResource& m)
-        : viewVertices(m.named("viewVertices")),
+        : memory(m),
+          viewVertices(m.named("viewVertices")),
           visibleFaces(m.named("visibleFaces")),
           pixelDepths(m.named("pixelDepths")),
-          creationCounts(m.named("creationCounts")),
-          pixelPieces(m.named("pixelPieces")),
-          computedFaces(m.named("computedFaces")) {}
+          creationCounts(m.named("creationCounts")) {
+      lanes.push_back(std::make_unique<Lane>(m));
+    }
+    CountingResource& memory;
     TrackedVector<ViewPoint<Real>> viewVertices;
     TrackedVector<VisibleFace<Real>> visibleFaces;
     TrackedVector<PixelSpan> pixelDepths;
     TrackedVector<std::uint16_t> creationCounts;
-    TrackedVector<StoredPiece<Real>> pixelPieces;
-    TrackedVector<ComputedFace<Real>> computedFaces;
+    std::vector<std::unique_ptr<Lane>> lanes;  // one per thread that ran
   };
 
   struct PassCounters {
     std::uint64_t entries = 0;  // (pixel, visible face) pairs walked
     std::uint64_t rays = 0, prepended = 0, deferredPixels = 0;
+    std::uint64_t outOfOrderPieces = 0;
     std::size_t maxComputedFaces = 0;
     int i0 = 0, i1 = -1, j0 = 0, j1 = -1;  // box of the deferred pixels
+    void add(const PassCounters& o) {
+      entries += o.entries, rays += o.rays, prepended += o.prepended, deferredPixels += o.deferredPixels;
+      outOfOrderPieces += o.outOfOrderPieces;
+      maxComputedFaces = std::max(maxComputedFaces, o.maxComputedFaces);
+    }
   };
+  // Screen tiles handed to threads (with one thread the whole image is one tile): each tile
+  // owns its pixels and casts, in the shared depth order, the visible faces overlapping it,
+  // so every pixel sees the same pieces in the same order whatever the thread count. The
+  // largest tile side: each tile scans the whole visible face list.
+  static constexpr int kTileSize = 64;
 
   void collectVisibleFaces();
   template <class Filter, class Consume>
-  void castVisibleFace(Walker<Real>& walker, const VisibleFace<Real>& vf, const PixelRange* clip, Filter&& filter,
-                       Consume&& consume, WalkCounters& counters, PassCounters& pass);
+  void castVisibleFace(Walker<Real>& walker, Lane& lane, const VisibleFace<Real>& vf, const PixelRange& clip,
+                       Filter&& filter, Consume&& consume, WalkCounters& counters, PassCounters& pass);
   void composite(Image& image, int i, int j, const Piece<Real>& piece, PassCounters& pass);
-  void resolveDeferred(Walker<Real>& walker, Image& image, WalkCounters& counters, PassCounters& pass);
+  void resolveDeferred(Walker<Real>& walker, Lane& lane, Image& image, WalkCounters& counters, PassCounters& pass,
+                       bool alone);
+  void castTile(const PixelRange& tile, const Integrator& integrator, Image& image, Lane& lane, bool alone,
+                WalkCounters& counters, PassCounters& total);
   std::uint64_t heldBytes() const;
   void notePeakTotal(std::uint64_t extra = 0) { peakTotalBytes_ = std::max(peakTotalBytes_, heldBytes() + extra); }
 
@@ -219,13 +247,14 @@ void VfRay<Real>::collectVisibleFaces() {
 }
 
 // Cast the rays of one visible face: every pixel centre of its projected box (clipped to
-// `clip` when given) that it covers and `filter` accepts is walked to its boundary exit and
+// `clip`) that it covers and `filter` accepts is walked to its boundary exit and
 // the piece handed to `consume`. computedFaces is cleared first: its lifetime is one
 // visible face.
 template <class Real>
 template <class Filter, class Consume>
-void VfRay<Real>::castVisibleFace(Walker<Real>& walker, const VisibleFace<Real>& vf, const PixelRange* clip,
-                                  Filter&& filter, Consume&& consume, WalkCounters& counters, PassCounters& pass) {
+void VfRay<Real>::castVisibleFace(Walker<Real>& walker, Lane& lane, const VisibleFace<Real>& vf,
+                                  const PixelRange& clip, Filter&& filter, Consume&& consume, WalkCounters& counters,
+                                  PassCounters& pass) {
   const Mesh& mesh = *mesh_;
   Frame& fr = *frame_;
   const std::uint32_t faces = std::uint32_t(trianglesPerCell(mesh.cellType));
@@ -236,12 +265,10 @@ void VfRay<Real>::castVisibleFace(Walker<Real>& walker, const VisibleFace<Real>&
   if (!pixelRange(std::min({a.u, b.u, c.u}), std::max({a.u, b.u, c.u}), std::min({a.v, b.v, c.v}),
                   std::max({a.v, b.v, c.v}), width_, height_, r))
     return;
-  if (clip) {
-    r.i0 = std::max(r.i0, clip->i0), r.i1 = std::min(r.i1, clip->i1);
-    r.j0 = std::max(r.j0, clip->j0), r.j1 = std::min(r.j1, clip->j1);
-    if (r.i0 > r.i1 || r.j0 > r.j1) return;
-  }
-  fr.computedFaces.v.clear();
+  r.i0 = std::max(r.i0, clip.i0), r.i1 = std::min(r.i1, clip.i1);
+  r.j0 = std::max(r.j0, clip.j0), r.j1 = std::min(r.j1, clip.j1);
+  if (r.i0 > r.i1 || r.j0 > r.j1) return;
+  lane.computedFaces.v.clear();
   const Tri st = sortedTri(t);
   const ViewPoint<Real>* vv = fr.viewVertices.v.data();
   const auto& s = mesh.scalars;
@@ -264,7 +291,7 @@ void VfRay<Real>::castVisibleFace(Walker<Real>& walker, const VisibleFace<Real>&
       const Real zIn = entry.depthAt(p), sIn = entry.scalarAt(p);
       consume(i, j, tets ? walker.walkTet(cell, t[0], t[1], t[2], zIn, sIn, p) : walker.walkHex(cell, zIn, sIn, p));
     }
-  pass.maxComputedFaces = std::max(pass.maxComputedFaces, fr.computedFaces.v.size());
+  pass.maxComputedFaces = std::max(pass.maxComputedFaces, lane.computedFaces.v.size());
 }
 
 template <class Real>
@@ -295,25 +322,34 @@ void VfRay<Real>::composite(Image& image, int i, int j, const Piece<Real>& piece
 }
 
 // Cast the visible faces again for the deferred pixels only, keep every piece, and
-// composite each pixel's pieces in entry-depth order.
+// composite each pixel's pieces in entry-depth order. `alone`: the only thread, so the
+// frame's peak can be noted at each growth.
 template <class Real>
-void VfRay<Real>::resolveDeferred(Walker<Real>& walker, Image& image, WalkCounters& counters, PassCounters& pass) {
+void VfRay<Real>::resolveDeferred(Walker<Real>& walker, Lane& lane, Image& image, WalkCounters& counters,
+                                  PassCounters& pass, bool alone) {
   Frame& fr = *frame_;
   constexpr float inf = std::numeric_limits<float>::infinity();
-  auto& pieces = fr.pixelPieces;
+  auto& pieces = lane.pixelPieces;
   pieces.v.clear();
   const PixelRange clip{pass.i0, pass.i1, pass.j0, pass.j1};
   const auto& spans = fr.pixelDepths.v;
   auto deferred = [&](int i, int j) { return spans[std::size_t(j) * width_ + i].zFront == -inf; };
   auto keep = [&](int i, int j, const Piece<Real>& piece) {
-    if (pieces.v.size() == pieces.v.capacity()) notePeakTotal(pieces.grow(pieces.v.size() + 1));
+    if (pieces.v.size() == pieces.v.capacity()) {
+      const std::uint64_t transient = pieces.grow(pieces.v.size() + 1);
+      if (alone) notePeakTotal(transient);
+    }
     pieces.v.push_back({std::uint32_t(std::size_t(j) * width_ + i), piece.zIn, piece.rgba});
   };
   PassCounters again;
-  for (const auto& vf : fr.visibleFaces.v) castVisibleFace(walker, vf, &clip, deferred, keep, counters, again);
+  for (const auto& vf : fr.visibleFaces.v) castVisibleFace(walker, lane, vf, clip, deferred, keep, counters, again);
   pass.maxComputedFaces = std::max(pass.maxComputedFaces, again.maxComputedFaces);
+  pass.outOfOrderPieces += pieces.v.size();
+  // A total order (colour breaks depth ties), so that a pixel's pieces composite the same
+  // whichever other pixels share the store.
   std::sort(pieces.v.begin(), pieces.v.end(), [](const auto& x, const auto& y) {
-    return x.pixel < y.pixel || (x.pixel == y.pixel && x.zIn < y.zIn);
+    return std::tie(x.pixel, x.zIn, x.rgba.r, x.rgba.g, x.rgba.b, x.rgba.a) <
+           std::tie(y.pixel, y.zIn, y.rgba.r, y.rgba.g, y.rgba.b, y.rgba.a);
   });
   for (std::size_t k = 0; k < pieces.v.size();) {
     const std::uint32_t pixel = pieces.v[k].pixel;
@@ -321,6 +357,24 @@ void VfRay<Real>::resolveDeferred(Walker<Real>& walker, Image& image, WalkCounte
     for (; k < pieces.v.size() && pieces.v[k].pixel == pixel; ++k) acc = over(acc, pieces.v[k].rgba);
     image.set(int(pixel % std::uint32_t(width_)), int(pixel / std::uint32_t(width_)), acc);
   }
+}
+
+// One tile: its pixels' pieces from every visible face overlapping it, in the shared depth
+// order, then its deferred pixels.
+template <class Real>
+void VfRay<Real>::castTile(const PixelRange& tile, const Integrator& integrator, Image& image, Lane& lane, bool alone,
+                           WalkCounters& counters, PassCounters& total) {
+  Persistent& ps = *persistent_;
+  Frame& fr = *frame_;
+  Walker<Real> walker(*mesh_, fr.viewVertices.v.data(), ps.useSet, useNeighbours_ ? ps.neighbours.v.data() : nullptr,
+                      ps.faceSlots.v.data(), lane.computedFaces, fr.creationCounts.v.data(),
+                      integrator, counters);
+  PassCounters pass;
+  auto all = [](int, int) { return true; };
+  auto compose = [&](int i, int j, const Piece<Real>& piece) { composite(image, i, j, piece, pass); };
+  for (const auto& vf : fr.visibleFaces.v) castVisibleFace(walker, lane, vf, tile, all, compose, counters, pass);
+  if (pass.deferredPixels > 0) resolveDeferred(walker, lane, image, counters, pass, alone);
+  total.add(pass);
 }
 
 template <class Real>
@@ -339,21 +393,36 @@ void VfRay<Real>::render(const View& view, const Integrator& integrator, Image& 
   projectVertices<Real>(camera, mesh, fr.viewVertices.v);
   fr.pixelDepths.assignExact(std::size_t(width_) * height_, {inf, -inf});
   fr.creationCounts.assignExact(slots, 0);
-  if (fr.computedFaces.v.capacity() == 0) fr.computedFaces.grow(256);
+  const TileGrid grid = TileGrid::forThreads(width_, height_, threads(), kTileSize);
+  const int threadCount = threadsFor(grid.count(), threads());
+  while (int(fr.lanes.size()) < threadCount) fr.lanes.push_back(std::make_unique<Lane>(fr.memory));
+  for (int t = 0; t < threadCount; ++t)
+    if (fr.lanes[std::size_t(t)]->computedFaces.v.capacity() == 0) fr.lanes[std::size_t(t)]->computedFaces.grow(256);
   collectVisibleFaces();
   notePeakTotal();
 
+  std::vector<WalkCounters> laneCounters(std::size_t(threadCount), WalkCounters{});
+  std::vector<PassCounters> lanePasses(std::size_t(threadCount), PassCounters{});
+  const bool alone = threadCount == 1;
+  stats.threads = parallelTiles(grid, threadCount, [&](const PixelRange& tile, int t) {
+    const std::size_t k = std::size_t(t);
+    castTile(tile, integrator, image, *fr.lanes[k], alone, laneCounters[k], lanePasses[k]);
+  });
   WalkCounters counters;
-  Walker<Real> walker(mesh, fr.viewVertices.v.data(), ps.useSet, useNeighbours_ ? ps.neighbours.v.data() : nullptr,
-                      ps.faceSlots.v.data(), fr.computedFaces, fr.creationCounts.v.data(), integrator, counters);
   PassCounters pass;
-  auto all = [](int, int) { return true; };
-  auto compose = [&](int i, int j, const Piece<Real>& piece) { composite(image, i, j, piece, pass); };
-  for (const auto& vf : fr.visibleFaces.v) castVisibleFace(walker, vf, nullptr, all, compose, counters, pass);
+  std::uint64_t transientBytes = 0;
+  for (int t = 0; t < threadCount; ++t) {
+    const WalkCounters& c = laneCounters[std::size_t(t)];
+    counters.cellSteps += c.cellSteps, counters.segments += c.segments, counters.facesCreated += c.facesCreated;
+    counters.degenerateEvents += c.degenerateEvents, counters.lostWalks += c.lostWalks;
+    pass.add(lanePasses[std::size_t(t)]);
+    // One thread: its transients come one at a time; several: they may coincide.
+    const std::uint64_t laneTransient = fr.lanes[std::size_t(t)]->transientBytes();
+    transientBytes = alone ? std::max(transientBytes, laneTransient) : transientBytes + laneTransient;
+  }
   const std::uint64_t firstPassEntries = pass.entries;
-  if (pass.deferredPixels > 0) resolveDeferred(walker, image, counters, pass);
   // computedFaces grew during the walks while everything else was held.
-  notePeakTotal(fr.computedFaces.peakBytes - fr.computedFaces.bytes());
+  notePeakTotal(transientBytes);
 
   stats.rays += pass.rays;
   stats.cellSteps += counters.cellSteps;
@@ -369,7 +438,7 @@ void VfRay<Real>::render(const View& view, const Integrator& integrator, Image& 
   stats.extra["pixelsPerVisibleFace"] += visible > 0 ? double(firstPassEntries) / visible : 0.0;
   stats.extra["prependedPieces"] += double(pass.prepended);
   stats.extra["outOfOrderPixels"] += double(pass.deferredPixels);
-  stats.extra["outOfOrderPieces"] += double(fr.pixelPieces.v.size());
+  stats.extra["outOfOrderPieces"] += double(pass.outOfOrderPieces);
   stats.nanPixels = image.nanPixels();
 }
 
@@ -382,8 +451,8 @@ std::uint64_t VfRay<Real>::heldBytes() const {
   }
   if (frame_) {
     const Frame& fr = *frame_;
-    sum += fr.viewVertices.bytes() + fr.visibleFaces.bytes() + fr.pixelDepths.bytes() + fr.creationCounts.bytes() +
-           fr.pixelPieces.bytes() + fr.computedFaces.bytes();
+    sum += fr.viewVertices.bytes() + fr.visibleFaces.bytes() + fr.pixelDepths.bytes() + fr.creationCounts.bytes();
+    for (const auto& lane : fr.lanes) sum += lane->bytes();
   }
   return sum;
 }
@@ -406,8 +475,15 @@ MemoryReport VfRay<Real>::memory() const {
   add("visibleFaces", Lifetime::PerFrame, fr.visibleFaces);
   add("pixelDepths", Lifetime::PerFrame, fr.pixelDepths);
   add("creationCounts", Lifetime::PerFrame, fr.creationCounts);
-  add("pixelPieces", Lifetime::PerFrame, fr.pixelPieces);
-  add("computedFaces", Lifetime::PerVisibleFace, fr.computedFaces);
+  // Per-thread structures: one entry each, with the bytes of every thread's copy.
+  for (const auto& lane : fr.lanes) {
+    MemoryReport mine;
+    std::swap(mine.entries, r.entries);
+    add("pixelPieces", Lifetime::PerFrame, lane->pixelPieces);
+    add("computedFaces", Lifetime::PerVisibleFace, lane->computedFaces);
+    std::swap(mine.entries, r.entries);
+    mergeMemoryEntries(r.entries, mine.entries);
+  }
   r.peakTotalBytes = std::max(peakTotalBytes_, heldBytes());
   return r;
 }

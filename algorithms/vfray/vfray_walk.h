@@ -3,6 +3,7 @@
 // cell's face slot afterwards. Everything here is inlined into the per-visible-face loop
 // of vfray.cpp: no allocation (except computedFaces' amortised growth), no virtual call.
 #pragma once
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -160,7 +161,10 @@ class Walker {
   const Face& face(std::uint32_t key, std::uint32_t c, const Tri& t) { return faces_.v[faceIndex(key, c, t)]; }
 
   std::uint32_t faceIndex(std::uint32_t key, std::uint32_t c, const Tri& t) {
-    const std::uint32_t s = slots_[key];
+    // Slots are shared by the threads (each with its own computedFaces): a slot another
+    // thread wrote fails the owner check here and the face is created again, so relaxed
+    // atomic access (a plain load and store on x86) is all that is needed.
+    const std::uint32_t s = std::atomic_ref(slots_[key]).load(std::memory_order_relaxed);
     if (s < faces_.v.size() && faces_.v[s].owner == key) return s;
     return create(key, c, t);
   }
@@ -174,9 +178,10 @@ class Walker {
     if (faces_.v.size() == faces_.v.capacity()) faces_.grow(faces_.v.size() + 1);
     const std::uint32_t at = std::uint32_t(faces_.v.size());
     faces_.v.push_back(f);
-    slots_[key] = at;
+    std::atomic_ref(slots_[key]).store(at, std::memory_order_relaxed);
     ++counters_.facesCreated;
-    if (creations_[key] != 0xffff) ++creations_[key];
+    std::atomic_ref count(creations_[key]);
+    if (count.load(std::memory_order_relaxed) != 0xffff) count.fetch_add(1, std::memory_order_relaxed);
     return at;
   }
 

@@ -34,7 +34,8 @@
 //    any order without opening or closing a segment wrongly.
 //  - Flushing visits a dirty list of the pixels with pending units instead of rescanning
 //    the screen region the projected faces covered.
-//  - Orthographic views only, double precision, one thread; faces are triangles (a hex
+//  - Orthographic views only, double precision; --threads N sweeps bands of rows on
+//    threads (README.md, Threads); faces are triangles (a hex
 //    quad split along the diagonal through its smallest vertex id, DESIGN.md §2).
 #include "zsweep.h"
 
@@ -42,6 +43,7 @@
 #include <cmath>
 
 #include "../common/cell_topology.h"
+#include "../common/parallel.h"
 #include "coverage.h"
 
 namespace umvr {
@@ -80,7 +82,20 @@ double ZSweepRenderer::farthestNeighbourDepth(std::uint32_t vertex) const {
   return z;
 }
 
-void ZSweepRenderer::projectFace(std::uint32_t face, int width, int height, FrameStats& stats) {
+// Whether the sweep meets `face` first at `vertex`: the face's smallest vertex in the sweep
+// order (depth, then id). A tile's sweep projects a face there instead of keeping a
+// projected flag per face and tile.
+bool ZSweepRenderer::firstInSweep(std::uint32_t vertex, std::uint32_t face) const {
+  const auto& vv = frame_->viewVertices;
+  for (const std::uint32_t v : faces_->faces()[face].v)
+    if (vv[v].z < vv[vertex].z || (vv[v].z == vv[vertex].z && v < vertex)) return false;
+  return true;
+}
+
+// Project one face into the lists of the pixels of `tile` it covers (pixels indexed within
+// the tile, row-major).
+void ZSweepRenderer::projectFace(std::uint32_t face, const PixelRange& tile, int width, int height,
+                                 zsweep::PixelLists& pixels, FrameStats& stats) {
   const SweepFace& f = faces_->faces()[face];
   const auto& vv = frame_->viewVertices;
   const ViewPoint<double>& a = vv[f.v[0]];
@@ -91,6 +106,9 @@ void ZSweepRenderer::projectFace(std::uint32_t face, int width, int height, Fram
   if (!pixelRange(std::min({a.u, b.u, c.u}), std::max({a.u, b.u, c.u}), std::min({a.v, b.v, c.v}),
                   std::max({a.v, b.v, c.v}), width, height, r))
     return;
+  r.i0 = std::max(r.i0, tile.i0), r.i1 = std::min(r.i1, tile.i1);
+  r.j0 = std::max(r.j0, tile.j0), r.j1 = std::min(r.j1, tile.j1);
+  if (r.i0 > r.i1 || r.j0 > r.j1) return;
   // A face seen edge-on covers no pixel centre (triangleHit would say 0 everywhere).
   const int area = orient2dSign(pa, pb, pc);
   if (area == 0) return;
@@ -103,7 +121,7 @@ void ZSweepRenderer::projectFace(std::uint32_t face, int width, int height, Fram
   const bool boundary = f.flags & zsweep::kFaceBoundary;
   const int orientation = (f.flags & zsweep::kFaceFlipped) ? -1 : 1;
   ++stats.facesCreated;
-  zsweep::PixelLists& pixels = frame_->pixels;
+  const std::uint32_t stride = std::uint32_t(tile.i1 - tile.i0 + 1);
   for (int j = r.j0; j <= r.j1; ++j) {
     for (int i = r.i0; i <= r.i1; ++i) {
       const P2 p = Camera::pixelCenter(i, j);
@@ -113,20 +131,18 @@ void ZSweepRenderer::projectFace(std::uint32_t face, int width, int height, Fram
       const std::int32_t kind = boundary ? (hit * orientation < 0 ? 1 : -1) : 0;
       const double depth = std::clamp(fp.depthAt(p), zLo, zHi);
       const double scalar = std::clamp(fp.scalarAt(p), sLo, sHi);
-      pixels.insert(std::uint32_t(j) * std::uint32_t(width) + std::uint32_t(i), depth, scalar, kind);
+      pixels.insert(std::uint32_t(j - tile.j0) * stride + std::uint32_t(i - tile.i0), depth, scalar, kind);
     }
   }
 }
 
-void ZSweepRenderer::render(const View& view, const Integrator& integrator, Image& image, FrameStats& stats) {
-  const Camera camera(view);
-  const int width = view.imageWidth, height = view.imageHeight;
+// Sweep every vertex for the pixels of one tile. `alone`: the tile is the whole image and
+// faceProjected marks the projected faces (the paper's way); otherwise firstInSweep decides.
+void ZSweepRenderer::sweepTile(const PixelRange& tile, std::size_t tilePixels, bool alone, const Integrator& integrator,
+                               zsweep::PixelLists& pixels, Image& image, SweepCounters& counters, FrameStats& stats) {
   Frame& fr = *frame_;
-  projectVertices<double>(camera, *mesh_, fr.viewVertices);
-  sortVertices();
-  fr.faceProjected.assign(faces_->faces().size(), 0);
-  fr.pixels.begin(std::size_t(width) * std::size_t(height));
-
+  const int width = image.width(), height = image.height();
+  pixels.begin(tilePixels);
   const auto& order = fr.sweepOrder;
   std::uint64_t flushes = 0;
   double targetZ = order.empty() ? 0.0 : farthestNeighbourDepth(order.front().vertex);
@@ -137,30 +153,74 @@ void ZSweepRenderer::render(const View& view, const Integrator& integrator, Imag
     if (flush_ == ZSweepFlush::Target) flushNow = key.z > targetZ;
     else if (flush_ == ZSweepFlush::EveryVertex) flushNow = key.z > lastFlushZ;
     if (flushNow) {
-      if (fr.pixels.flush(key.z, integrator, stats)) ++flushes;
+      if (pixels.flush(key.z, integrator, stats)) ++flushes;
       lastFlushZ = key.z;
       if (flush_ == ZSweepFlush::Target) targetZ = farthestNeighbourDepth(key.vertex);
     }
     for (const std::uint32_t* f = faces_->useBegin(key.vertex); f != faces_->useEnd(key.vertex); ++f) {
-      if (fr.faceProjected[*f]) continue;
-      fr.faceProjected[*f] = 1;
-      projectFace(*f, width, height, stats);
+      if (alone) {
+        if (fr.faceProjected[*f]) continue;
+        fr.faceProjected[*f] = 1;
+      } else if (!firstInSweep(key.vertex, *f)) {
+        continue;
+      }
+      projectFace(*f, tile, width, height, pixels, stats);
     }
   }
-  if (fr.pixels.flush(INFINITY, integrator, stats)) ++flushes;
+  if (pixels.flush(INFINITY, integrator, stats)) ++flushes;
 
-  for (int j = 0; j < height; ++j)
-    for (int i = 0; i < width; ++i) image.set(i, j, fr.pixels.color(std::size_t(j) * width + i));
-  stats.rays += fr.pixels.touchedPixels();
+  const std::size_t stride = std::size_t(tile.i1 - tile.i0 + 1);
+  for (int j = tile.j0; j <= tile.j1; ++j)
+    for (int i = tile.i0; i <= tile.i1; ++i) image.set(i, j, pixels.color(std::size_t(j - tile.j0) * stride + (i - tile.i0)));
+  counters.flushes = std::max(counters.flushes, flushes);
+  counters.touched += pixels.touchedPixels();
+  counters.units += pixels.unitsInserted();
+  counters.maxLength = std::max(counters.maxLength, pixels.maxLength());
+  counters.peakListBytes = std::max(counters.peakListBytes, pixels.peakListBytes());
+}
+
+void ZSweepRenderer::render(const View& view, const Integrator& integrator, Image& image, FrameStats& stats) {
+  const Camera camera(view);
+  const int width = view.imageWidth, height = view.imageHeight;
+  Frame& fr = *frame_;
+  projectVertices<double>(camera, *mesh_, fr.viewVertices);
+  sortVertices();
+  // Bands of rows handed to threads, a few per thread for balance: each band sweeps every
+  // vertex in the shared order and projects only into its own pixels, so a pixel's units,
+  // flushes and colour are the same whatever the band.
+  const int bands = 4 * threads();
+  const TileGrid grid = threads() > 1 ? TileGrid(width, height, width, (height + bands - 1) / bands)
+                                      : TileGrid::whole(width, height);
+  const int threadCount = threadsFor(grid.count(), threads());
+  const bool alone = grid.count() == 1;
+  if (alone) fr.faceProjected.assign(faces_->faces().size(), 0);
+  while (int(fr.pixels.size()) < threadCount) fr.pixels.push_back(std::make_unique<zsweep::PixelLists>(fr.memory));
+  const std::size_t tilePixels = std::size_t(grid.tileWidth()) * std::size_t(grid.tileHeight());
+  std::vector<SweepCounters> counters(std::size_t(threadCount), SweepCounters{});
+  std::vector<FrameStats> perThread(std::size_t(threadCount), FrameStats{});
+  stats.threads = parallelTiles(grid, threadCount, [&](const PixelRange& tile, int t) {
+    const std::size_t k = std::size_t(t);
+    sweepTile(tile, tilePixels, alone, integrator, *fr.pixels[k], image, counters[k], perThread[k]);
+  });
+  SweepCounters all;
+  std::uint64_t laneBytes = 0;
+  for (int t = 0; t < threadCount; ++t) {
+    const SweepCounters& c = counters[std::size_t(t)];
+    stats.add(perThread[std::size_t(t)]);
+    all.flushes = std::max(all.flushes, c.flushes);
+    all.touched += c.touched, all.units += c.units, all.peakListBytes += c.peakListBytes;
+    all.maxLength = std::max(all.maxLength, c.maxLength);
+    laneBytes += fr.pixels[std::size_t(t)]->listBytes() + fr.pixels[std::size_t(t)]->accumBytes();
+  }
+  stats.rays += all.touched;
   stats.nanPixels = image.nanPixels();
-  stats.extra["unitsInserted"] += double(fr.pixels.unitsInserted());
-  stats.extra["maxPixelList"] = std::max(stats.extra["maxPixelList"], double(fr.pixels.maxLength()));
-  stats.extra["flushes"] += double(flushes);
-  stats.extra["peakPixelListBytes"] =
-      std::max(stats.extra["peakPixelListBytes"], double(fr.pixels.peakListBytes()));
+  stats.extra["unitsInserted"] += double(all.units);
+  stats.extra["maxPixelList"] = std::max(stats.extra["maxPixelList"], double(all.maxLength));
+  stats.extra["flushes"] += double(all.flushes);
+  stats.extra["peakPixelListBytes"] = std::max(stats.extra["peakPixelListBytes"], double(all.peakListBytes));
 
-  const std::uint64_t frameBytes = capacityBytes(fr.viewVertices) + capacityBytes(fr.sweepOrder) +
-                                   capacityBytes(fr.faceProjected) + fr.pixels.listBytes() + fr.pixels.accumBytes();
+  const std::uint64_t frameBytes =
+      capacityBytes(fr.viewVertices) + capacityBytes(fr.sweepOrder) + capacityBytes(fr.faceProjected) + laneBytes;
   peakTotalBytes_ = std::max(peakTotalBytes_, faces_->faceBytes() + faces_->useSetBytes() + frameBytes);
 }
 
@@ -178,8 +238,11 @@ MemoryReport ZSweepRenderer::memory() const {
   add("viewVertices", Lifetime::PerFrame, capacityBytes(fr.viewVertices));
   add("sweepOrder", Lifetime::PerFrame, capacityBytes(fr.sweepOrder));
   add("faceProjected", Lifetime::PerFrame, capacityBytes(fr.faceProjected));
-  add("pixelLists", Lifetime::PerFrame, fr.pixels.listBytes());
-  add("pixelAccum", Lifetime::PerFrame, fr.pixels.accumBytes());
+  // Per-thread lists: one entry each, with the bytes of every thread's.
+  std::uint64_t listBytes = 0, accumBytes = 0;
+  for (const auto& lists : fr.pixels) listBytes += lists->listBytes(), accumBytes += lists->accumBytes();
+  add("pixelLists", Lifetime::PerFrame, listBytes);
+  add("pixelAccum", Lifetime::PerFrame, accumBytes);
   r.peakTotalBytes = peakTotalBytes_;
   return r;
 }

@@ -23,7 +23,7 @@ class ZSweepRenderer final : public Renderer {
  public:
   explicit ZSweepRenderer(ZSweepFlush flush = ZSweepFlush::Target) : flush_(flush) {}
   std::string_view name() const override { return "zsweep"; }
-  Capabilities capabilities() const override { return {true, true, true, false}; }
+  Capabilities capabilities() const override { return {true, true, true, true}; }
   void prepare(const Mesh& mesh, CountingResource& memory) override;
   void render(const View& view, const Integrator& integrator, Image& image, FrameStats& stats) override;
   MemoryReport memory() const override;
@@ -36,17 +36,31 @@ class ZSweepRenderer final : public Renderer {
   // Per-frame structures, constructed in prepare() on the CountingResource and reused.
   struct Frame {
     explicit Frame(CountingResource& m)
-        : viewVertices(m.named("viewVertices")), sweepOrder(m.named("sweepOrder")),
-          faceProjected(m.named("faceProjected")), pixels(m) {}
+        : memory(m), viewVertices(m.named("viewVertices")), sweepOrder(m.named("sweepOrder")),
+          faceProjected(m.named("faceProjected")) {
+      pixels.push_back(std::make_unique<zsweep::PixelLists>(m));
+    }
+    CountingResource& memory;
     std::pmr::vector<ViewPoint<double>> viewVertices;
     std::pmr::vector<SweepKey> sweepOrder;
     std::pmr::vector<std::uint8_t> faceProjected;
-    zsweep::PixelLists pixels;
+    // One per thread: the pixel lists of the tile the thread sweeps (the whole image with
+    // one thread).
+    std::vector<std::unique_ptr<zsweep::PixelLists>> pixels;
+  };
+  // What one tile's sweep counted, summed over a thread's tiles.
+  struct SweepCounters {
+    std::uint64_t flushes = 0, touched = 0, units = 0, peakListBytes = 0;
+    std::uint32_t maxLength = 0;
   };
 
   void sortVertices();
   double farthestNeighbourDepth(std::uint32_t vertex) const;
-  void projectFace(std::uint32_t face, int width, int height, FrameStats& stats);
+  bool firstInSweep(std::uint32_t vertex, std::uint32_t face) const;
+  void sweepTile(const PixelRange& tile, std::size_t tilePixels, bool alone, const Integrator& integrator,
+                 zsweep::PixelLists& pixels, Image& image, SweepCounters& counters, FrameStats& stats);
+  void projectFace(std::uint32_t face, const PixelRange& tile, int width, int height, zsweep::PixelLists& pixels,
+                   FrameStats& stats);
 
   ZSweepFlush flush_;
   const Mesh* mesh_ = nullptr;
