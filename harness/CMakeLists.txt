@@ -1,6 +1,6 @@
 # umvr_harness: scene building and result writing shared by umvr and umvr-bench.
 add_library(umvr_harness STATIC scene.cpp dataset_scene.cpp timed_frame.cpp footprint.cpp json_report.cpp commands.cpp run_args.cpp perf_counters.cpp
-  child_process.cpp cachegrind.cpp matrix_config.cpp run_result.cpp peer_dispatch.cpp matrix_eta.cpp)
+  child_process.cpp cachegrind.cpp matrix_config.cpp run_result.cpp peer_dispatch.cpp matrix_eta.cpp mpi_session.cpp rank_report.cpp)
 add_dependencies(umvr_harness umvr_version)
 target_include_directories(umvr_harness PUBLIC ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(umvr_harness PUBLIC umvr_algorithms umvr_datasets nlohmann_json::nlohmann_json CLI11::CLI11)
@@ -31,4 +31,19 @@ add_dependencies(umvr umvr_valgrind_shim)
 if(TARGET harness_test)
   target_compile_definitions(harness_test PRIVATE UMVR_EXE="$<TARGET_FILE:umvr>" UMVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(harness_test umvr)
+endif()
+
+# MPI (Open MPI, optional): its calls live in a module that umvr loads only when an MPI
+# launcher started it (mpi_session.h), so a plain run neither links nor starts MPI.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  add_library(umvr_mpi MODULE mpi_module.cpp)
+  target_link_libraries(umvr_mpi PRIVATE MPI::MPI_CXX ${CMAKE_DL_LIBS})
+  set_target_properties(umvr_mpi PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  add_dependencies(umvr umvr_mpi)
+  if(TARGET harness_test)
+    target_compile_definitions(harness_test PRIVATE UMVR_HAVE_MPI=1 UMVR_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  endif()
+else()
+  message(STATUS "MPI not found: umvr runs one process per frame (install libopenmpi-dev openmpi-bin)")
 endif()

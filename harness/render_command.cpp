@@ -10,6 +10,8 @@
 #include "commands.h"
 #include "dataset_scene.h"
 #include "json_report.h"
+#include "mpi_session.h"
+#include "rank_report.h"
 #include "scene.h"
 #include "timed_frame.h"
 
@@ -50,9 +52,12 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
       for (double c : {background->x, background->y, background->z})
         if (c < 0 || c > 1) throw InputError("--background: each of R,G,B must lie in 0..1, got '" + args->background + "'");
     }
+    // Under mpirun: this rank renders its share, rank 0 writes everything.
+    const std::unique_ptr<MpiSession> mpi = MpiSession::fromEnvironment();
     CountingResource memory;  // declared first: it must outlive the renderer's containers
     auto renderer = createRenderer(args->algorithm, Options::parse(args->options));
     renderer->setThreads(args->threads);
+    if (mpi) renderer->setShare(mpi->share());
     resolveDatasetName(args->scene);
     const Mesh mesh = loadSceneMesh(args->scene);
     if (mesh.cellType == CellType::Hex && !renderer->capabilities().hexes)
@@ -60,7 +65,13 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
     const View view = buildView(args->scene, mesh);
     const Integrator integrator = buildIntegrator(args->scene, mesh);
 
-    TimedFrame frame = prepareAndRender(*renderer, mesh, memory, view, integrator);
+    TimedFrame frame = prepareAndRender(*renderer, mesh, memory, view, integrator, mpi.get());
+    nlohmann::json ranks;
+    if (mpi) {
+      ranks = gatherRankRecords(*mpi, rankRecord(*mpi, frame.ownRenderSeconds, memory, frame.stats));
+      if (!mpi->root()) return 0;
+      frame.stats.nanPixels = frame.image.nanPixels();
+    }
     if (background) frame.image.compositeOver(background->x, background->y, background->z);
     frame.image.write(args->out);
     // The image and its statistics are one result: when the statistics cannot be written,
@@ -73,7 +84,8 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
                           {"size", {view.imageWidth, view.imageHeight}},
                           {"scene", sceneJson(args->scene, view, integrator)},
                           {"integrator", integratorName(integrator.kind())},
-                          {"threads", args->threads},
+                          {"threads", frame.stats.threads},
+                          {"threadsRequested", args->threads},
                           {"prepareSeconds", frame.prepareSeconds},
                           {"renderSeconds", frame.renderSeconds},
                           {"memory", toJson(renderer->memory())},
@@ -81,6 +93,11 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
                           {"imageBytes", frame.image.bytes()},
                           {"frame", toJson(frame.stats)},
                           {"context", buildContext()}};
+      if (mpi) {
+        j["rankCount"] = mpi->size();
+        j["ranks"] = ranks;
+        addRankTotals(j["frame"], ranks);
+      }
       writeFileAtomic(args->stats, j.dump(2) + "\n");
     } catch (...) {
       std::error_code ec;

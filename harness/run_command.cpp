@@ -19,6 +19,8 @@
 #include "commands.h"
 #include "dataset_scene.h"
 #include "json_report.h"
+#include "mpi_session.h"
+#include "rank_report.h"
 #include "peer_dispatch.h"
 #include "perf_counters.h"
 #include "run_args.h"
@@ -75,12 +77,15 @@ int runOne(const RunArgs& a) {
     return 0;
   }
 
+  // Under mpirun: this rank renders its share of every frame, rank 0 writes the result.
+  const std::unique_ptr<MpiSession> mpi = a.loadOnly ? nullptr : MpiSession::fromEnvironment();
   // Validate the algorithm and its options before the mesh is loaded.
   CountingResource memory;  // declared first: it must outlive the renderer's containers
   std::unique_ptr<Renderer> renderer;
   if (!a.loadOnly) {
     renderer = createRenderer(a.algorithm, Options::parse(a.options));
     renderer->setThreads(a.threads);
+    if (mpi) renderer->setShare(mpi->share());
   }
   const auto tLoad = Clock::now();
   const Mesh mesh = loadSceneMesh(a.scene);
@@ -115,21 +120,27 @@ int runOne(const RunArgs& a) {
   Image image(view.imageWidth, view.imageHeight);
   std::unique_ptr<PerfCounters> counters;
   if (a.counters == "perf") counters = std::make_unique<PerfCounters>();
-  std::vector<double> renderSeconds, renderCpuSeconds;
+  std::vector<double> renderSeconds, renderCpuSeconds, ownRenderSeconds;
   FrameStats stats;
   for (int frame = 0; frame < a.repeat; ++frame) {
-    image.clear();
     FrameStats frameStats;
     if (counters) counters->start();
     if (a.counters == "valgrind-inside") cacheSimulationStart();
     const double cpu0 = processCpuSeconds();
-    const auto t0 = Clock::now();
-    renderer->render(view, integrator, image, frameStats);
-    renderSeconds.push_back(secondsSince(t0));
+    double own = 0;
+    renderSeconds.push_back(renderFrame(*renderer, view, integrator, image, frameStats, mpi.get(), &own));
+    ownRenderSeconds.push_back(own);
     renderCpuSeconds.push_back(processCpuSeconds() - cpu0);
     if (a.counters == "valgrind-inside") cacheSimulationStop();
     if (counters) counters->stop();
     if (frame == 0) stats = frameStats;  // every frame does the same work; keep the first
+  }
+  nlohmann::json ranks;
+  if (mpi) {
+    nlohmann::json mine = rankRecord(*mpi, timingJson(ownRenderSeconds), memory, stats);
+    mine["renderCpuSeconds"] = timingJson(renderCpuSeconds);
+    ranks = gatherRankRecords(*mpi, mine);
+    if (!mpi->root()) return 0;
   }
   if (!a.image.empty()) image.write(a.image);
 
@@ -137,7 +148,8 @@ int runOne(const RunArgs& a) {
   j["displayName"] = std::string(findAlgorithm(a.algorithm)->displayName);
   j["view"] = viewJson(view);
   j["integrator"] = integratorName(integrator.kind());
-  j["threads"] = a.threads;
+  j["threads"] = stats.threads;  // what the renderer ran on, not what was asked
+  j["threadsRequested"] = a.threads;
   j["prepareSeconds"] = prepareSeconds;
   j["renderSeconds"] = timingJson(renderSeconds);
   j["renderCpuSeconds"] = timingJson(renderCpuSeconds);
@@ -147,6 +159,11 @@ int runOne(const RunArgs& a) {
   j["imageBytes"] = image.bytes();
   j["imageNanPixels"] = image.nanPixels();
   j["frame"] = toJson(stats);
+  if (mpi) {
+    j["rankCount"] = mpi->size();
+    j["ranks"] = ranks;  // renderSeconds above: from the ranks' common start to rank 0's image
+    addRankTotals(j["frame"], ranks);
+  }
   if (a.counters == "perf") {
     j["counters"] = counters->report(a.repeat);
   } else {

@@ -1,4 +1,5 @@
 #   make perf [NATIVE=1] [PERF_SIZE=N]  results/perf.md: CPU ns and callgrind instructions per cell step
+#   make scaling [THREADS="1 2"] [RANKS="1 2"]  results/scaling.md + plots/out/scaling.png: speedup against threads and MPI ranks
 #   make build-native                     the benchmark build (-march=native) in build-native/
 # Per-step cost (issue 11): `make perf` writes results/perf.md (harness/perf/perf_report.py):
 # every algorithm, one thread, psi1024, Blunt and SPX at PERF_SIZE (default 512), CPU time
@@ -19,3 +20,15 @@ $(NATIVE_BUILD)/CMakeCache.txt:
 
 build-native: deps $(NATIVE_BUILD)/CMakeCache.txt
 	cmake --build $(NATIVE_BUILD) -j $(JOBS)
+
+# Scaling (issue 13): `make scaling` measures every algorithm on Blunt and SPX at 1024^2 with
+# 1..nproc threads and 1, 2 MPI ranks (harness/scaling/scaling_report.py; reruns skip what is
+# done) and writes results/scaling.md and plots/out/scaling.png. THREADS="1 2 4 8" RANKS="1 2 4"
+# extend it on a bigger machine.
+SCALING_SIZE ?= 1024
+.PHONY: scaling
+scaling: build datasets
+	$(PY) harness/scaling/scaling_report.py --umvr $(UMVR) --size $(SCALING_SIZE) \
+	  $(if $(THREADS),--threads $(THREADS)) $(if $(RANKS),--ranks $(RANKS)) \
+	  $(if $(DATASETS),--datasets $(DATASETS)) $(if $(ALGORITHMS),--algorithms $(ALGORITHMS))
+	$(PY) plots/plot_scaling.py

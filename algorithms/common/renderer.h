@@ -6,6 +6,7 @@
 #include "integrator.h"
 #include "memory.h"
 #include "mesh.h"
+#include "parallel.h"
 #include "stats.h"
 #include "view.h"
 
@@ -31,9 +32,16 @@ class Renderer {
 
   void setThreads(int n) { threads_ = n < 1 ? 1 : n; }
   int threads() const { return threads_; }
+  // Render only this process's share of the pixels (several processes, one frame: MPI);
+  // every process must be given the same thread count, so that they cut the frame alike.
+  void setShare(FrameShare share) { share_ = share.parts < 1 ? FrameShare{} : share; }
+  FrameShare share() const { return share_; }
+  // The threads the frame is cut for: all of every process's threads.
+  int cutThreads() const { return threads_ * share_.parts; }
 
  private:
   int threads_ = 1;
+  FrameShare share_;
 };
 
 }  // namespace umvr

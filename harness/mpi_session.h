@@ -1,0 +1,47 @@
+// Sort-first rendering over MPI ranks (ARCHITECTURE.md §6): under mpirun every rank loads the
+// mesh, renders its FrameShare of the pixels with its threads, and rank 0 assembles the image
+// (a sum: the others' pixels are cleared) and writes every output. Outside mpirun there is no
+// session and nothing of MPI is loaded.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "../algorithms/common/image.h"
+#include "../algorithms/common/parallel.h"
+
+namespace umvr {
+
+class MpiSession {
+ public:
+  // A session when this process was started by an MPI launcher (its environment says so),
+  // else null. Throws InputError when it was, but umvr was built without MPI.
+  static std::unique_ptr<MpiSession> fromEnvironment();
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool root() const { return rank_ == 0; }
+  FrameShare share() const { return {rank_, size_}; }
+
+  void barrier() const;
+  // Rank 0's image becomes the sum of every rank's (each rank's share of the frame).
+  void assembleOnRoot(Image& image) const;
+  // Every rank's text, in rank order, on rank 0 (empty elsewhere).
+  std::vector<std::string> gatherOnRoot(const std::string& text) const;
+  double maxOverRanks(double value) const;
+
+ private:
+  struct Api;
+  MpiSession(std::unique_ptr<Api> api, int rank, int size);
+  std::unique_ptr<Api> api_;
+  int rank_ = 0, size_ = 1;
+};
+
+// Whether the environment says an MPI launcher started this process (Open MPI, PMI, PMIx).
+bool launchedByMpi();
+
+}  // namespace umvr

@@ -1,0 +1,159 @@
+#!/usr/bin/python3
+"""results/scaling.md: render time and speedup against threads (1, 2, ... up to the cores
+present) and against MPI ranks (1 thread each), per algorithm, on the Blunt Fin and SPX at
+1024^2, with the machine named. Each measurement is one `umvr run` (under `mpirun -np R` for
+R ranks) kept as JSON in results/scaling/raw/<dataset>/<algorithm>/t<T>-r<R>.json; a rerun
+skips what is there (delete a file, or pass --force, to measure it again). Run by
+`make scaling` (mk/perf.mk); `make scaling THREADS="1 2 4 8" RANKS="1 2 4"` extends the
+table on a bigger machine (a different machine writes under its own host name).
+
+Speedup is the median render wall time of 1 thread and 1 rank over that of the run. Memory
+per extra thread is (peak heap at T threads - peak heap at 1 thread) / (T - 1): the
+per-thread structures of each algorithm (README.md of each says which)."""
+import argparse
+import json
+import os
+import platform
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ALGORITHMS = ["vfray", "bunyk", "meray", "emeray", "zsweep"]
+DISPLAY = {"vfray": "VF-Ray", "bunyk": "Bunyk", "meray": "ME-Ray", "emeray": "EME-Ray", "zsweep": "ZSweep"}
+
+
+def fail(msg):
+    print(f"scaling: {msg}", file=sys.stderr)
+    sys.exit(1)
+
+
+def mpirun_prefix(mpirun, ranks):
+    env = {}
+    if os.geteuid() == 0:  # Open MPI refuses root unless told
+        env = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1"}
+    return [mpirun, "-np", str(ranks), "--oversubscribe", "--bind-to", "none"], env
+
+
+def measure(a, dataset, algorithm, threads, ranks, out):
+    scene = ["--mesh", dataset, "--dataset", dataset, "--size", f"{a.size}x{a.size}", "--integrator", a.integrator]
+    cmd = [a.umvr, "run", "--algorithm", algorithm, *scene, "--threads", str(threads), "--repeat", str(a.repeat)]
+    env = dict(os.environ)
+    if ranks > 1:
+        prefix, extra = mpirun_prefix(a.mpirun, ranks)
+        cmd = prefix + cmd
+        env.update(extra)
+    with tempfile.TemporaryDirectory() as tmp:
+        result = Path(tmp) / "r.json"
+        proc = subprocess.run(cmd + ["--out", str(result)], capture_output=True, text=True, env=env)
+        if proc.returncode != 0:
+            fail(f"`{' '.join(cmd)}` failed ({proc.returncode}): {proc.stderr.strip()[-600:]}")
+        j = json.loads(result.read_text())
+    j["scalingCommand"] = " ".join(cmd[cmd.index(a.umvr):]).replace(a.umvr, "umvr")
+    j["ranksRequested"] = ranks
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp_out = out.with_suffix(".tmp")
+    tmp_out.write_text(json.dumps(j, indent=2) + "\n")
+    tmp_out.replace(out)
+    return j
+
+
+def fmt_s(x):
+    return f"{x:.3f}" if x < 10 else f"{x:.2f}"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--umvr", default=os.environ.get("UMVR", "build/bin/umvr"))
+    ap.add_argument("--mpirun", default=shutil.which("mpirun") or "")
+    ap.add_argument("--datasets", nargs="+", default=["blunt", "spx"])
+    ap.add_argument("--algorithms", nargs="+", default=ALGORITHMS)
+    ap.add_argument("--size", type=int, default=1024)
+    ap.add_argument("--threads", nargs="+", type=int, default=list(range(1, (os.cpu_count() or 1) + 1)))
+    ap.add_argument("--ranks", nargs="+", type=int, default=[1, 2])
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--integrator", default="psi1024")
+    ap.add_argument("--results", default="results/scaling")
+    ap.add_argument("--out", default="results/scaling.md")
+    ap.add_argument("--force", action="store_true", help="measure again what is already there")
+    ap.add_argument("--report-only", action="store_true", help="write the report from what is there")
+    a = ap.parse_args()
+    if not os.access(a.umvr, os.X_OK):
+        fail(f"{a.umvr}: no umvr executable (run `make build`)")
+    if any(r > 1 for r in a.ranks) and not a.mpirun:
+        fail("mpirun not found (install openmpi-bin, or pass --ranks 1)")
+    if 1 not in a.threads:
+        fail("--threads must include 1 (the baseline of every speedup)")
+    host = socket.gethostname() or "host"
+    raw = Path(a.results) / "raw"
+    configs = [(t, 1) for t in a.threads] + [(1, r) for r in a.ranks if r > 1]
+    if not a.report_only:
+        todo = [(d, al, t, r) for d in a.datasets for al in a.algorithms for t, r in configs
+                if a.force or not (raw / d / al / f"t{t}-r{r}.json").exists()]
+        for k, (d, al, t, r) in enumerate(todo, 1):
+            print(f"scaling [{k}/{len(todo)}]: {al} on {d} at {a.size}^2, {t} thread(s) x {r} rank(s)", flush=True)
+            measure(a, d, al, t, r, raw / d / al / f"t{t}-r{r}.json")
+
+    runs, context = {}, None
+    for d in a.datasets:
+        for al in a.algorithms:
+            for t, r in configs:
+                p = raw / d / al / f"t{t}-r{r}.json"
+                if p.exists():
+                    j = json.loads(p.read_text())
+                    runs[(d, al, t, r)] = j
+                    context = context or j.get("context")
+    if not runs:
+        fail(f"no results under {raw}")
+    ctx = context or {}
+    lines = ["# Scaling: threads and MPI ranks", "",
+             f"Written by `make scaling` (harness/scaling/scaling_report.py) from `{raw}/`. "
+             f"Machine: {ctx.get('cpu', platform.processor() or 'unknown')}, {os.cpu_count()} logical cores "
+             f"(host `{ctx.get('host', host)}`); git {ctx.get('gitSha', '?')}, build {ctx.get('build', '?')}. "
+             f"{a.size}^2, {a.integrator}, default views, median of {a.repeat} frames (wall time of the render; "
+             "with ranks, from their common start until rank 0 holds the assembled image). "
+             "Each cell: seconds (speedup over 1 thread, 1 rank). The paper's tables use one thread and one rank.",
+             ""]
+    thread_cols = [t for t in a.threads]
+    rank_cols = [r for r in a.ranks if r > 1]
+    for d in a.datasets:
+        lines += [f"## {d}", ""]
+        head = ["algorithm"] + [f"{t} thread{'s' if t > 1 else ''}" for t in thread_cols] + \
+               [f"{r} ranks x 1 thread" for r in rank_cols] + ["heap per extra thread"]
+        lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+        for al in a.algorithms:
+            base = runs.get((d, al, 1, 1))
+            if not base:
+                continue
+            t1 = base["renderSeconds"]["median"]
+            cells = [DISPLAY.get(al, al)]
+            for t, r in [(t, 1) for t in thread_cols] + [(1, r) for r in rank_cols]:
+                j = runs.get((d, al, t, r))
+                if not j:
+                    cells.append("not run")
+                    continue
+                s = j["renderSeconds"]["median"]
+                used = j.get("threads", t)
+                note = f" ({used} used)" if used != t else ""
+                cells.append(f"{fmt_s(s)} ({t1 / s:.2f}x){note}" if (t, r) != (1, 1) else fmt_s(s))
+            extra = [(t, runs[(d, al, t, 1)]) for t in thread_cols if t > 1 and (d, al, t, 1) in runs]
+            if extra:
+                t, j = extra[-1]
+                per = (j["heap"]["peakBytes"] - base["heap"]["peakBytes"]) / (t - 1)
+                cells.append(f"{per / 1e6:.2f} MB")
+            else:
+                cells.append("-")
+            lines.append("| " + " | ".join(cells) + " |")
+        lines.append("")
+    lines += ["Per-rank time and peak RSS of every ranked run are in its JSON (`ranks`). "
+              "Memory per rank: each rank holds the whole mesh and its algorithm's structures for the "
+              "pixels it renders (sort-first); see ARCHITECTURE.md §6 for what the design leaves for "
+              "meshes bigger than one node.", ""]
+    Path(a.out).write_text("\n".join(lines))
+    print(f"scaling: wrote {a.out}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

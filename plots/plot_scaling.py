@@ -1,0 +1,56 @@
+#!/usr/bin/python3
+"""Speedup against threads (solid) and against MPI ranks of one thread (dashed), one panel per
+dataset, one line per algorithm, from results/scaling/raw/ (written by `make scaling`). The
+dotted diagonal is perfect scaling. Output: plots/out/scaling.png/.svg.
+"""
+import json
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from plot_common import COLOURS, DISPLAY, algo_key, fail, legend_outside, parse_args, pyplot, save  # noqa: E402
+
+
+def main():
+    args = parse_args(__doc__)
+    raw = Path(args.results) / "scaling" / "raw"
+    runs = defaultdict(dict)  # (dataset, algorithm) -> {(threads, ranks): seconds}
+    for p in sorted(raw.glob("*/*/t*-r*.json")):
+        try:
+            j = json.loads(p.read_text())
+            t, r = p.stem[1:].split("-r")
+            runs[(p.parts[-3], p.parts[-2])][(int(t), int(r))] = j["renderSeconds"]["median"]
+        except (ValueError, KeyError, json.JSONDecodeError) as e:
+            fail(f"{p}: malformed scaling result ({e})")
+    if not runs:
+        fail(f"missing input: no results under {raw} (run `make scaling`)")
+    plt = pyplot()
+    datasets = sorted({d for d, _ in runs})
+    fig, axes = plt.subplots(1, len(datasets), figsize=(4.2 * len(datasets) + 1.4, 3.6), squeeze=False)
+    top = 1
+    for ax, d in zip(axes[0], datasets):
+        for (ds, algo), pts in sorted(runs.items(), key=lambda kv: algo_key(kv[0][1])):
+            if ds != d or (1, 1) not in pts:
+                continue
+            base = pts[(1, 1)]
+            threads = sorted(t for t, r in pts if r == 1)
+            ranks = sorted(r for t, r in pts if t == 1)
+            colour = COLOURS.get(algo)
+            ax.plot(threads, [base / pts[(t, 1)] for t in threads], "-o", color=colour, label=f"{DISPLAY.get(algo, algo)} threads")
+            if len(ranks) > 1:
+                ax.plot(ranks, [base / pts[(1, r)] for r in ranks], "--s", color=colour, mfc="none",
+                        label=f"{DISPLAY.get(algo, algo)} ranks")
+            top = max(top, max(threads + ranks))
+        ax.plot([1, top], [1, top], ":", color="#888888", label="perfect")
+        ax.set_title(d)
+        ax.set_xlabel("threads, or MPI ranks of 1 thread")
+        ax.set_ylabel("speedup over 1 thread (x)")
+        ax.set_xticks(range(1, top + 1))
+        ax.grid(alpha=0.3)
+    legend_outside(axes[0][-1])
+    save(fig, args.out, "scaling")
+
+
+if __name__ == "__main__":
+    main()
