@@ -1,4 +1,4 @@
-// Sort-first rendering over MPI ranks (ARCHITECTURE.md §6): under mpirun every rank loads the
+// Sort-first rendering over MPI ranks (ARCHITECTURE.md §8): under mpirun every rank loads the
 // mesh, renders its FrameShare of the pixels with its threads, and rank 0 assembles the image
 // (a sum: the others' pixels are cleared) and writes every output. Outside mpirun there is no
 // session and nothing of MPI is loaded.

@@ -149,7 +149,7 @@ def main():
         lines.append("")
     lines += ["Per-rank time and peak RSS of every ranked run are in its JSON (`ranks`). "
               "Memory per rank: each rank holds the whole mesh and its algorithm's structures for the "
-              "pixels it renders (sort-first); see ARCHITECTURE.md §6 for what the design leaves for "
+              "pixels it renders (sort-first); see ARCHITECTURE.md §8 for what the design leaves for "
               "meshes bigger than one node.", ""]
     Path(a.out).write_text("\n".join(lines))
     print(f"scaling: wrote {a.out}", file=sys.stderr)
