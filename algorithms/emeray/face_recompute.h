@@ -28,6 +28,9 @@ class EmeRayFaceRecompute {
     bool histogram = false;
   };
   static Config takeOptions(Options& options) { return {options.takeBool("histogram", false)}; }
+  // Nothing is stored, so there is nothing to share: each thread has its own (statistics only).
+  static bool sharedByThreads(const Config&) { return false; }
+  void setConcurrent(bool) {}
 
   EmeRayFaceRecompute(CountingResource& memory, Config config)
       : histogram_(config.histogram),

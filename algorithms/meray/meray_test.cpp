@@ -92,6 +92,39 @@ TEST(MeRay, CreatesEachFaceAtMostOncePerFrame) {
   }
 }
 
+// store=shared: one face store for every thread, claimed by compare-and-swap. The image is
+// the per-thread stores' bit for bit, the store holds one copy of the slots, and each face is
+// created once (twice at most where two threads reach its two sides at once).
+TEST(MeRay, SharedStoreGivesTheSameImageWithOneCopyOfTheSlots) {
+  for (const HardScene& scene : hardScenes(45)) {
+    const Integrator integrator(IntegratorKind::Psi1024, scene.tf);
+    auto frame = [&](const char* store, int threads, std::uint64_t& slotBytes, FrameStats& stats) {
+      Options options = Options::parse({std::string("store=") + store});
+      CountingResource memory;
+      auto r = makeMeRay(options);
+      r->setThreads(threads);
+      r->prepare(scene.mesh, memory);
+      Image image(scene.view.imageWidth, scene.view.imageHeight);
+      r->render(scene.view, integrator, image, stats);
+      for (const MemoryEntry& e : r->memory().entries)
+        if (e.name == "faceSlots") slotBytes = e.currentBytes;
+      return image;
+    };
+    std::uint64_t oneSlots = 0, sharedSlots = 0, threadSlots = 0;
+    FrameStats oneStats, sharedStats, threadStats;
+    const Image one = frame("thread", 1, oneSlots, oneStats);
+    const Image shared = frame("shared", 3, sharedSlots, sharedStats);
+    const Image perThread = frame("thread", 3, threadSlots, threadStats);
+    EXPECT_EQ(shared.data(), one.data()) << scene.name;
+    EXPECT_EQ(perThread.data(), one.data()) << scene.name;
+    EXPECT_EQ(sharedStats.threads, 3) << scene.name;
+    EXPECT_EQ(sharedSlots, oneSlots) << scene.name << ": the shared store has one copy of faceSlots";
+    EXPECT_EQ(threadSlots, 3 * oneSlots) << scene.name << ": one copy per thread";
+    EXPECT_LE(sharedStats.facesCreated, 2 * oneStats.facesCreated) << scene.name;
+    EXPECT_LE(sharedStats.facesCreated, threadStats.facesCreated) << scene.name;
+  }
+}
+
 TEST(MeRay, SecondFrameReusesStructuresAndStillAgrees) {
   const auto scenes = hardScenes(33);
   const HardScene& scene = scenes[6];  // tunnel-oblique: leaves and re-enters the mesh
@@ -141,6 +174,7 @@ TEST(MeRay, RejectsUnknownOption) {
   EXPECT_THROW(createRenderer("meray", Options::parse({"precision=float"})), InputError);
   EXPECT_THROW(createRenderer("meray", Options::parse({"nosuchoption=1"})), InputError);
   EXPECT_NO_THROW(createRenderer("meray", Options()));
+  EXPECT_THROW(createRenderer("meray", Options::parse({"store=both"})), InputError);
 }
 
 }  // namespace

@@ -8,10 +8,12 @@
 //   void beginFrame(const FaceContext&, std::size_t cellFaces)
 //   FaceParams<double> or const&  params(cellFace, acrossCellFace, tri, FrameStats&)
 //   void endFrame(FrameStats&)
+//   static bool sharedByThreads(const Config&); void setConcurrent(bool)   (one store, all threads)
 //   std::uint64_t bytes() const, framePeakBytes() const (the algorithm's, statistics excluded)
 //   std::uint64_t statisticsPeakBytes() const; void addMemory(vector<MemoryEntry>&)
-// With --threads N the pixels are cut into tiles and each thread has its own FaceStore (so a
-// store is never shared between threads); the entry lists use thread 0's.
+// With --threads N the pixels are cut into tiles and each thread has its own FaceStore, or
+// with a store that says sharedByThreads (ME-Ray's store=shared) all threads use one, made
+// safe for concurrent calls; the entry lists use store 0.
 //
 // Per frame: project the vertices ("viewVertices", 24 B/vertex), build the per-pixel entry
 // lists (entry_lists.h), then for each pixel and each entry in depth order walk the cells: the
@@ -103,14 +105,17 @@ class RayCaster final : public Renderer {
     resizeDiscarding(frame_->viewVertices, mesh.points.size());
     projectVertices<double>(camera, mesh, frame_->viewVertices);
     const std::size_t cellFaces = mesh.cellCount() * kFaces;
-    // One face store per thread (tiles of pixels; README.md says why not one shared store).
+    // One face store per thread, or one for all (README.md, Threads, compares the two).
     const TileGrid grid = TileGrid::forThreads(width, height, cutThreads(), kTileSize);
     const int threadCount = threadsFor(share().count(grid.count()), threads());
-    while (int(stores_.size()) < threadCount) stores_.push_back(std::make_unique<FaceStore>(*memory_, config_));
+    const bool shared = FaceStore::sharedByThreads(config_);
+    const int storeCount = shared ? 1 : threadCount;
+    while (int(stores_.size()) < storeCount) stores_.push_back(std::make_unique<FaceStore>(*memory_, config_));
     const FaceContext ctx{frame_->viewVertices.data(), mesh.scalars.data()};
-    for (int t = 0; t < threadCount; ++t) stores_[std::size_t(t)]->beginFrame(ctx, cellFaces);
+    for (int t = 0; t < storeCount; ++t) stores_[std::size_t(t)]->beginFrame(ctx, cellFaces);
     buildEntryLists<kFaces>(mesh, adjacency_->neighbours.data(), frame_->viewVertices.data(), width, height,
                             frame_->lists, *stores_[0], stats);
+    if (shared) stores_[0]->setConcurrent(threadCount > 1);
 
     const std::uint32_t* offsets = frame_->lists.offsets.data();
     const PixelEntry* entries = frame_->lists.entries.data();
@@ -118,7 +123,7 @@ class RayCaster final : public Renderer {
     std::vector<FrameStats> perThread(std::size_t(threadCount), FrameStats{});
     stats.threads = parallelTiles(grid, share(), threadCount, [&](const PixelRange& tile, int t) {
       FrameStats& ts = perThread[std::size_t(t)];
-      FaceStore& store = *stores_[std::size_t(t)];
+      FaceStore& store = *stores_[shared ? 0 : std::size_t(t)];
       for (int j = tile.j0; j <= tile.j1; ++j)
         for (int i = tile.i0; i <= tile.i1; ++i) {
           const std::size_t pixel = std::size_t(j) * width + i;
@@ -134,7 +139,7 @@ class RayCaster final : public Renderer {
     });
     for (const FrameStats& ts : perThread) stats.add(ts);
     std::uint64_t storePeakBytes = 0;
-    for (int t = 0; t < threadCount; ++t) {
+    for (int t = 0; t < storeCount; ++t) {
       stores_[std::size_t(t)]->endFrame(stats);
       storePeakBytes += stores_[std::size_t(t)]->framePeakBytes();
     }
