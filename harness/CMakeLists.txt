@@ -32,3 +32,7 @@ if(TARGET harness_test)
   target_compile_definitions(harness_test PRIVATE UMVR_EXE="$<TARGET_FILE:umvr>" UMVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(harness_test umvr)
 endif()
+
+# The accuracy scripts' shared module (Python; runs the built umvr).
+add_test(NAME accuracy_common_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/accuracy_common_test.py)
+set_tests_properties(accuracy_common_test PROPERTIES ENVIRONMENT "UMVR=$<TARGET_FILE:umvr>")

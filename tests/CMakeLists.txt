@@ -23,3 +23,7 @@ add_dependencies(bad_input_test umvr)
 
 # `make help` lists every target (a shell check of the Makefiles; needs make, not the build).
 add_test(NAME make_help COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/make_help_test.sh WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# No tracked result nor README names a folder of the machine it was made on.
+add_test(NAME no_machine_paths COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/no_machine_paths_test.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -23,6 +23,19 @@ from pathlib import Path
 SOURCE_DIR = Path(__file__).resolve().parents[2]
 
 
+def repo_relative(value, root=SOURCE_DIR):
+    """The result with paths inside the source tree written relative to it: committed results
+    name no folder of the machine that made them."""
+    prefix = str(root).rstrip("/") + "/"
+    if isinstance(value, str):
+        return value.replace(prefix, "")
+    if isinstance(value, list):
+        return [repo_relative(v, root) for v in value]
+    if isinstance(value, dict):
+        return {k: repo_relative(v, root) for k, v in value.items()}
+    return value
+
+
 class AccuracyError(Exception):
     """A problem the user can fix (missing binary, input, dataset); printed as one line."""
 
@@ -282,6 +295,11 @@ def render(umvr, algorithm, scene_args, size, out, stats_path=None, integrator="
             stats = json.loads(Path(stats_path).read_text())
         except (OSError, json.JSONDecodeError) as e:
             return RenderResult(False, f"error (unreadable --stats: {e})", seconds, {}, err)
+        # The stats name the mesh and transfer function as given; results/ keeps them relative.
+        relative = repo_relative(stats)
+        if relative != stats:
+            stats = relative
+            write_atomic(stats_path, json.dumps(stats, indent=2) + "\n")
     return RenderResult(True, "ok", seconds, stats, err)
 
 
@@ -374,7 +392,9 @@ def to_png(exr, png):
     tool = shutil.which("oiiotool")
     if not tool:
         return False
-    p = subprocess.run([tool, str(exr), "--unpremult", "-d", "uint8", "-o", str(png)], capture_output=True, text=True)
+    # --nosoftwareattrib: no ImageHistory, which would carry this command line (machine paths) into the PNG.
+    p = subprocess.run([tool, "--nosoftwareattrib", str(exr), "--unpremult", "-d", "uint8", "-o", str(png)],
+                       capture_output=True, text=True)
     return p.returncode == 0
 
 

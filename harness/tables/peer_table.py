@@ -18,7 +18,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "accuracy"))
 from accuracy_common import (SOURCE_DIR, AccuracyError, Notes, context_line, diff, discover_datasets,  # noqa: E402
-                             fail, fmt, measure, render, to_png, umvr_binary, write_atomic)
+                             fail, fmt, measure, render, repo_relative, to_png, umvr_binary,
+                             write_atomic)
 
 PEERS = ["vtk-bunyk", "vtk-zsweep"]
 DISPLAY = {"vfray": "VF-Ray", "bunyk": "Bunyk", "zsweep": "ZSweep", "vtk-bunyk": "VTK Bunyk",
@@ -27,19 +28,6 @@ DISPLAY = {"vfray": "VF-Ray", "bunyk": "Bunyk", "zsweep": "ZSweep", "vtk-bunyk":
 
 def warnings_in(stderr):
     return sum(1 for line in stderr.splitlines() if "Warning" in line or "ERROR" in line or "(WARN)" in line)
-
-
-def repo_relative(value):
-    """The result with paths inside the source tree written relative to it: committed results
-    name no folder of the machine that made them."""
-    root = str(SOURCE_DIR) + "/"
-    if isinstance(value, str):
-        return value.replace(root, "")
-    if isinstance(value, list):
-        return [repo_relative(v) for v in value]
-    if isinstance(value, dict):
-        return {k: repo_relative(v) for k, v in value.items()}
-    return value
 
 
 def main():
