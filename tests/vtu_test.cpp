@@ -10,11 +10,15 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <optional>
 
 #include "common/error.h"
 #include "common/mesh_io.h"
+#include "common/paraview_tf.h"
 #include "common/registry.h"
 #include "reference/compare.h"
 
@@ -141,13 +145,17 @@ TEST_F(Vtu, ScalarByNameVectorsAndCellData) {
   }
 }
 
-void expectEveryAlgorithmMatches(const Mesh& mesh, const std::string& what) {
+// Every algorithm within 1e-6 of the reference (ARCHITECTURE.md §4), with the default preset
+// or the given transfer function.
+void expectEveryAlgorithmMatches(const Mesh& mesh, const std::string& what,
+                                 const std::optional<TransferFunction>& tf = std::nullopt) {
   HardScene scene;
   scene.name = what;
   scene.mesh = mesh;
   scene.view = fitView(mesh, {-0.31, -0.43, -1}, {0, 1, 0}, 24, 24);
   const auto [lo, hi] = mesh.scalarRange();
-  scene.tf = TransferFunction::preset("default", lo, hi, 1.0);
+  scene.tf = tf ? *tf : TransferFunction::preset("default", lo, hi, 1.0);
+  int algorithmsCompared = 0;
   for (const auto& a : algorithms()) {
     if (a.key == "reference") continue;
     CountingResource memory;
@@ -157,12 +165,34 @@ void expectEveryAlgorithmMatches(const Mesh& mesh, const std::string& what) {
     EXPECT_EQ(agreement.image.nanPixels(), 0u) << a.key << " on " << what;
     EXPECT_LE(agreement.maxAbsDiff, 1e-6) << a.key << " on " << what;
     EXPECT_EQ(agreement.stats.unresolvedPixels, 0u) << a.key << " on " << what;
+    // Not two empty images: the volume covers part of the frame and is seen there.
+    const std::vector<float>& ref = agreement.referenceImage.data();
+    float alphaMax = 0;
+    for (std::size_t k = 3; k < ref.size(); k += 4) alphaMax = std::max(alphaMax, ref[k]);
+    EXPECT_GT(alphaMax, 0.05f) << what;
+    ++algorithmsCompared;
   }
+  EXPECT_EQ(algorithmsCompared, 5) << "VF-Ray, Bunyk, ME-Ray, EME-Ray and ZSweep";
 }
 
 TEST_F(Vtu, EveryAlgorithmMatchesTheReferenceOnMixedCells) {
   expectEveryAlgorithmMatches(loadVtu(write(kMixed, Encoding::AppendedBase64), ""), "mixed cells");
   expectEveryAlgorithmMatches(loadVtu(write(kMixed, Encoding::Binary), "density"), "mixed cells, cell data");
+}
+
+// Issue 15's "done when": a mixed-cell .vtu (hex, wedges, pyramid, tet) in every encoding
+// VTK's writer has, with a ParaView transfer-function preset (.json, read as `--tf x.json` is),
+// renders with every algorithm like the reference. Bunyk runs in double precision here: its
+// paper's single precision rounds the depths (a fault of the paper's, see
+// irregular_agreement_test), and this checks the walk.
+TEST_F(Vtu, EveryEncodingWithAParaViewPresetMatchesTheReference) {
+  // Temperature spans [0.2, 0.75] on kPoints; opacities as ParaView's editor exports them.
+  const std::string preset = (dir_ / "temperature.json").string();
+  std::ofstream(preset) << R"([{"ColorSpace": "RGB", "Name": "temperature", "NanColor": [1, 1, 0],
+    "RGBPoints": [0.2, 0.23, 0.299, 0.754,  0.475, 0.865, 0.865, 0.865,  0.75, 0.706, 0.016, 0.15],
+    "Points": [0.2, 0.0, 0.5, 0.0,  0.4, 0.3, 0.5, 0.0,  0.75, 0.9, 0.5, 0.0]}])";
+  const TransferFunction tf = loadParaViewPreset(preset, 0.5);
+  for (Encoding e : kAll) expectEveryAlgorithmMatches(loadVtu(write(kMixed, e), ""), name(e), tf);
 }
 
 TEST_F(Vtu, EveryAlgorithmMatchesTheReferenceOnCollapsedHexes) {
