@@ -174,6 +174,19 @@ TEST_F(Cli, BadMeshFiles) {
   expectRejected({"info", bad("no_such_file.off")}, "no_such_file.off");
 }
 
+// Every malformed .vtu of the corpus (VTK's reader sees most of them): one line naming the
+// file, exit status 2, no image.
+TEST_F(Cli, EveryBadVtuIsRefused) {
+  int cases = 0;
+  for (const std::string& name : corpusCases()) {
+    const std::string f = name + ".vtu";
+    if (!fs::exists(badDir() / f)) continue;
+    expectRejected({"render", "--algorithm", "vfray", "--mesh", bad(f), "--size", "8x8", "--out", out_}, f);
+    ++cases;
+  }
+  EXPECT_GE(cases, 20) << "the .vtu cases of " << badDir();
+}
+
 TEST_F(Cli, BadOptions) {
   expectRejected({"render", "--algorithm", "nosuch", "--mesh", "builtin:cube-3-tet5", "--size", "8x8", "--out", out_},
                  "nosuch");
