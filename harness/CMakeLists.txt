@@ -36,3 +36,5 @@ endif()
 # The accuracy scripts' shared module (Python; runs the built umvr).
 add_test(NAME accuracy_common_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/accuracy_common_test.py)
 set_tests_properties(accuracy_common_test PROPERTIES ENVIRONMENT "UMVR=$<TARGET_FILE:umvr>")
+# The figures' reader of the committed tables (plots/plot_common.py).
+add_test(NAME plot_common_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/plots/plot_common_test.py)

@@ -9,6 +9,7 @@ a message naming the missing or malformed input instead of drawing an empty figu
 import argparse
 import json
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -150,3 +151,58 @@ def load_raw_runs(results):
     if not runs:
         fail(f"missing input: no successful measured run under {raw}")
     return runs
+
+
+def has_raw_runs(results):
+    raw = Path(results) / "raw"
+    return raw.is_dir() and any(f.suffix == ".json" for f in raw.rglob("*.json"))
+
+
+# The sections of the committed tables the figures read when results/raw is not there.
+TABLE_SECTIONS = {"heap": ("table2.md", "Peak heap"), "rss": ("table2.md", "Peak RSS above the load-only baseline"),
+                  "time": ("table3.md", "Render, wall clock (median)")}
+
+
+def load_committed_tables(results):
+    """The measured ratios as the committed results/table2.md and table3.md print them
+    (harness/tables/make_tables.py wrote them from results/raw, which git does not keep):
+    {"heap"|"rss"|"time": {(dataset, side): {"vfray": MB or seconds, other: percent of VF-Ray}}}.
+    A cell that is not a number ("not run", "failed", "—") is left out; "(paper: ...)" is ignored."""
+    by_display = {v: k for k, v in DISPLAY.items()}
+    out = {}
+    for key, (name, section) in TABLE_SECTIONS.items():
+        path = Path(results) / name
+        if not path.is_file():
+            fail(f"missing input {path} (no results/raw either; run `make reproduce-tables`)")
+        lines = path.read_text().splitlines()
+        try:
+            start = lines.index(f"## {section}")
+        except ValueError:
+            fail(f"{path}: no section '## {section}'")
+        cols, rows = None, {}
+        for n, line in enumerate(lines[start + 1:], start=start + 2):
+            if line.startswith("## "):
+                break
+            if not line.startswith("|") or line.startswith("|---"):
+                continue
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if cols is None:
+                cols = [by_display.get(re.sub(r" \(.*\)$", "", c)) for c in cells]
+                if cells[:2] != ["Dataset", "Image"] or "vfray" not in cols:
+                    fail(f"{path}:{n}: expected a header '| Dataset | Image | VF-Ray (...) | ...'")
+                continue
+            m = re.fullmatch(r"(\d+)x(\d+)", cells[1])
+            if not m or len(cells) != len(cols):
+                fail(f"{path}:{n}: malformed row")
+            row = {}
+            for algo, cell in zip(cols[2:], cells[2:]):
+                v = re.match(r"([0-9]+(?:\.[0-9]*)?)(%?)(?: \(paper: [^)]*\))?$", cell)
+                if algo and v:
+                    row[algo] = float(v.group(1))
+            if row.get("vfray"):
+                rows[(cells[0], int(m.group(1)))] = row
+        # RSS needs the load-only baselines, which a run may not have; heap and time it always has.
+        if not rows and key != "rss":
+            fail(f"{path}: section '## {section}' has no measured row")
+        out[key] = rows
+    return out

@@ -42,18 +42,19 @@ def main():
                 r = by_algo.get(a)
                 if (a == "reference" and k == 1) or not p.is_file():
                     text = "" if a == "reference" and k == 1 else (r["status"] if r and r["status"] != "ok" else "no image")
-                    ax.text(0.5, 0.5, text, ha="center", va="center", fontsize=7, wrap=True, transform=ax.transAxes)
+                    ax.text(0.5, 0.5, text, ha="center", va="center", fontsize=8, wrap=True, transform=ax.transAxes)
                     ax.axis("off" if a == "reference" and k == 1 else "on")
                 else:
                     ax.set_facecolor("black")
                     ax.imshow(mpimg.imread(p), interpolation="nearest")
                     if r and "maxAbs" in r and k == 0:
-                        ax.set_xlabel(f"max {r['maxAbs']:.2g}, rms {r['rms']:.1g}", fontsize=7)
+                        ax.set_xlabel(f"max {r['maxAbs']:.2g}, rms {r['rms']:.1g}", fontsize=8)
                 if d == 0 and k == 0:
                     ax.set_title(PEER_DISPLAY.get(a, a), fontsize=9)
                 if c == 0:
                     ax.set_ylabel(f"{ds} ({size}²)" + ("" if k == 0 else "\n|difference|"), fontsize=8)
-    fig.suptitle("VTK peers (vtk-*) and ours against the reference; heatmaps: |difference|, log scale", fontsize=8)
+    fig.suptitle("VTK peers (vtk-*) and ours against the reference; second row: |difference| per pixel, log scale: "
+                 "black = 0, dark blue = 1e-8, yellow = 1, magenta = NaN", fontsize=8)
     save(fig, args.out, "peer-gallery")
     plt.close(fig)
 
