@@ -6,7 +6,7 @@ endif()
 set(UMVR_FUZZ_SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 # clang 14 needs -fsized-deallocation for memory.cpp's sized operator delete (gcc has it on).
 target_compile_options(umvr_common PRIVATE -fsanitize=fuzzer-no-link -fsized-deallocation ${UMVR_FUZZ_SAN})
-foreach(loader off vtk tetgen plot3d tf)
+foreach(loader off vtk vtu tetgen plot3d tf)
   add_executable(fuzz_${loader} fuzz_${loader}.cpp)
   target_compile_options(fuzz_${loader} PRIVATE -fsanitize=fuzzer ${UMVR_FUZZ_SAN})
   target_link_options(fuzz_${loader} PRIVATE -fsanitize=fuzzer ${UMVR_FUZZ_SAN})

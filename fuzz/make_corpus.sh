@@ -5,9 +5,10 @@ set -e
 out=$1
 src=$(dirname "$0")/..
 sep='--UMVR-SPLIT--'
-for t in off vtk tetgen plot3d tf; do mkdir -p "$out/$t"; cp "$src/fuzz/seeds/$t/"* "$out/$t/" 2>/dev/null || true; done
+for t in off vtk vtu tetgen plot3d tf; do mkdir -p "$out/$t"; cp "$src/fuzz/seeds/$t/"* "$out/$t/" 2>/dev/null || true; done
 find "$src/tests/data" -name '*.off' -exec cp {} "$out/off/" \;
 find "$src/tests/data" -name '*.vtk' -exec cp {} "$out/vtk/" \;
+find "$src/tests/data" -name '*.vtu' -exec cp {} "$out/vtu/" \;
 find "$src/tests/data" -name '*.tf' -exec cp {} "$out/tf/" \;
 find "$src/tests/data" -name '*.node' | while read -r f; do
   b=${f%.node}; { cat "$f"; printf '%s' "$sep"; cat "$b.ele" 2>/dev/null || true; } > "$out/tetgen/$(basename "$b")"

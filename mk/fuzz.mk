@@ -2,7 +2,7 @@
 # FUZZ_SECONDS, seeded from fuzz/seeds and tests/data (good and bad files).
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_SECONDS ?= 30
-FUZZ_LOADERS  = off vtk tetgen plot3d tf
+FUZZ_LOADERS  = off vtk vtu tetgen plot3d tf
 
 .PHONY: fuzz
 fuzz: deps

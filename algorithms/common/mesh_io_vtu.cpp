@@ -117,3 +117,18 @@ Mesh loadVtu(const std::string& path, const std::string& scalarName) {
 }
 
 }  // namespace umvr
+
+#ifdef UMVR_HAVE_VTK
+// Read by LeakSanitizer in the sanitized builds (make test-asan, make fuzz); never called
+// otherwise. VTK 9.1 (Debian 12) leaks on its XML reader's failure paths: the array iterator
+// of vtkXMLReader::ReadArrayValues when a Points array has 2 components, the cell-type array
+// when "types" is too short (tests/data/bad/vtu_points_two_components.vtu,
+// vtu_types_not_numbers.vtu, found by fuzz_vtu); a few hundred bytes per refused file. VTK is
+// built without frame pointers, so the recorded stack of an allocation VTK makes stops inside
+// VTK: these name VTK's libraries, and what umvr's own code allocates is still checked.
+extern "C" __attribute__((used)) const char* __lsan_default_suppressions() {
+  return "leak:libvtkCommonCore\nleak:libvtkCommonDataModel\nleak:libvtkIOXML\n";
+}
+// Without the table of suppressions used, which would add lines to umvr's one-line errors.
+extern "C" __attribute__((used)) const char* __lsan_default_options() { return "print_suppressions=0"; }
+#endif
