@@ -29,6 +29,20 @@ nlohmann::json readIndex(const fs::path& p) {
   }
 }
 
+// Whether the index holds a build of `s` from its real raw files (no stand-in) by this
+// converter from the same manifest entry, and its file is still there.
+bool keptRealBuild(const nlohmann::json& index, const DatasetRecipe& s, const std::string& outDir) {
+  if (!index.contains(s.name) || !index[s.name].is_object()) return false;
+  const nlohmann::json& built = index[s.name];
+  const nlohmann::json recipe = built.value("recipe", nlohmann::json::object());
+  const nlohmann::json sources = recipe.value("sources", nlohmann::json::array());
+  const bool allFound = !sources.empty() && std::none_of(sources.begin(), sources.end(),
+                                                         [](const nlohmann::json& v) { return v.is_null(); });
+  return !built.value("standin", true) && allFound && recipe.value("converterVersion", -1) == kConverterVersion &&
+         recipe.value("entry", nlohmann::json()) == s.entry &&
+         fs::exists(fs::path(outDir) / built.value("file", std::string("-")));
+}
+
 }  // namespace
 
 int buildDatasets(const std::string& manifestPath, const std::string& outDir, const BuildOptions& options) {
@@ -49,19 +63,26 @@ int buildDatasets(const std::string& manifestPath, const std::string& outDir, co
     try {
       std::vector<std::string> paths;
       std::string missing;
+      std::vector<const SourceFile*> notFound;
       nlohmann::json found = nlohmann::json::array();
       for (const SourceFile& f : s.sources) {
         const std::optional<std::string> p = findRawFile(f.path, f.sha256);
         paths.push_back(p.value_or(""));
         found.push_back(p ? nlohmann::json(f.sha256) : nlohmann::json(nullptr));
-        if (!p) {
-          std::fprintf(stderr,
-                       "umvr-data: %s: source %s not found (looked in $UMVR_DATA_DIR, %s and %s); public copy: %s\n",
-                       s.name.c_str(), f.path.c_str(), defaultRawDataDir().c_str(), downloadCacheDir().c_str(),
-                       f.url.empty() ? "none known" : f.url.c_str());
-          missing += (missing.empty() ? "" : ", ") + f.path;
-        }
+        if (!p) notFound.push_back(&f), missing += (missing.empty() ? "" : ", ") + f.path;
       }
+      // A build from the real data stays when its raw files are only out of reach now (a shell
+      // without $UMVR_DATA_DIR): they passed their sha256 when it was made, and a stand-in
+      // must never replace it.
+      if (!missing.empty() && keptRealBuild(index, s, outDir)) {
+        std::fprintf(options.log, "umvr-data: %s: up to date (%s, built from the raw files, which are not found now)\n",
+                     s.name.c_str(), index[s.name]["file"].get<std::string>().c_str());
+        continue;
+      }
+      for (const SourceFile* f : notFound)
+        std::fprintf(stderr, "umvr-data: %s: source %s not found (looked in $UMVR_DATA_DIR, %s and %s); public copy: %s\n",
+                     s.name.c_str(), f->path.c_str(), defaultRawDataDir().c_str(), downloadCacheDir().c_str(),
+                     f->url.empty() ? "none known" : f->url.c_str());
       if (!missing.empty() && !options.standinsAllowed)
         throw InputError("raw data missing (" + missing +
                          "): run `make datasets` to download it, or put the files under $UMVR_DATA_DIR");

@@ -3,6 +3,7 @@
 #include "dataset_scene.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <fstream>
 
 #include "../algorithms/common/error.h"
+#include "../datasets/manifest.h"
 
 namespace umvr {
 namespace {
@@ -78,6 +80,33 @@ TEST_F(DatasetName, MissingRawDataSaysHowToGetIt) {
   }
   EXPECT_FALSE(fs::exists(root_ / "data" / "far.vtk"));
   EXPECT_FALSE(fs::exists(root_ / "data" / "far-standin.vtk"));
+}
+
+// Built from the real data in a shell with $UMVR_DATA_DIR, used from one without it: the
+// build is kept (its raw files passed their sha256 then), not replaced by a failure or a stand-in.
+TEST_F(DatasetName, ARealBuildIsUsedWhenItsRawFilesAreOutOfReach) {
+  SceneArgs toy;
+  toy.mesh = "toy";
+  resolveDatasetName(toy, manifest());  // any mesh will do as "far"'s built file
+  fs::copy_file(toy.mesh, root_ / "data" / "far.vtk");
+  const fs::path indexPath = root_ / "data" / "index.json";
+  nlohmann::json index = nlohmann::json::parse(std::ifstream(indexPath));
+  const DatasetRecipe far = loadManifest(manifest()).at(1);
+  auto record = [&](int converterVersion) {
+    index["far"] = {{"file", "far.vtk"}, {"label", "far"}, {"standin", false}, {"scalar", "s"},
+                    {"recipe", {{"converterVersion", converterVersion}, {"entry", far.entry}, {"sources", {"00"}}}}};
+    std::ofstream(indexPath) << index.dump(2);
+  };
+  record(kConverterVersion);
+  SceneArgs a;
+  a.mesh = "far";
+  resolveDatasetName(a, manifest());
+  EXPECT_EQ(fs::path(a.mesh), root_ / "data" / "far.vtk");
+  EXPECT_FALSE(fs::exists(root_ / "data" / "far-standin.vtk"));
+  // Made by another converter version: stale, and without the raw files it cannot be redone.
+  record(kConverterVersion - 1);
+  a.mesh = "far";
+  EXPECT_THROW(resolveDatasetName(a, manifest()), InputError);
 }
 
 TEST_F(DatasetName, UnknownNameListsTheDatasets) {
