@@ -41,6 +41,7 @@ std::vector<std::string> toArgv(const RunArgs& a) {
   add("--q", s.qFile);
   add("--scalar", s.scalar);
   add("--split", s.split);
+  if (s.meshOrder != "input") add("--mesh-order", s.meshOrder);
   add("--size", s.size);
   add("--dir", s.dir);
   add("--up", s.up);
@@ -88,6 +89,7 @@ nlohmann::json parametersJson(const RunArgs& a) {
           {"q", s.qFile},
           {"scalar", s.scalar},
           {"split", s.split},
+          {"meshOrder", s.meshOrder},
           {"size", s.size},
           {"dir", s.dir},
           {"up", s.up},

@@ -10,6 +10,7 @@
 #include "../algorithms/common/diagnostics.h"
 #include "../algorithms/common/error.h"
 #include "../algorithms/common/image.h"
+#include "../algorithms/common/mesh_order.h"
 #include "../algorithms/common/orbit.h"
 #include "../algorithms/common/paraview_tf.h"
 #include "../algorithms/common/registry.h"
@@ -55,6 +56,10 @@ void addMeshOptions(CLI::App& app, SceneArgs& a) {
   app.add_option("--q", a.qFile, "PLOT3D solution (Q) file; makes --mesh a PLOT3D XYZ grid");
   app.add_option("--scalar", a.scalar, "VTK point or cell array (.vtu: vectors give their magnitude, cell data a volume-weighted vertex average), or PLOT3D density|velocity|q0..q4");
   app.add_option("--split", a.split, "PLOT3D cells: 5 (5 tets per hex, default) or hex");
+  app.add_option("--mesh-order", a.meshOrder,
+                 "input (as loaded) or hilbert (vertices and cells renumbered along a Hilbert curve, for every "
+                 "algorithm alike; a hex mesh keeps its vertex ids)")
+      ->capture_default_str();
 }
 
 std::string algorithmOptionHelp() {
@@ -104,7 +109,9 @@ Mesh makeBuiltin(const std::string& name) {
                    "tunnel, cavity, components, ushape; N in 2..256; split hex, tet5, tet6)");
 }
 
-Mesh loadSceneMesh(const SceneArgs& a) {
+namespace {
+
+Mesh loadAsGiven(const SceneArgs& a) {
   if (a.mesh.rfind("builtin:", 0) == 0) {
     if (!a.qFile.empty()) throw InputError("--q: not used with a built-in mesh");
     return makeBuiltin(a.mesh.substr(8));
@@ -116,6 +123,15 @@ Mesh loadSceneMesh(const SceneArgs& a) {
   else if (a.split == "hex") o.split = PlotSplit::Hex;
   else throw InputError("--split: expected 5 or hex, got '" + a.split + "'");
   return loadMesh(a.mesh, o);
+}
+
+}  // namespace
+
+Mesh loadSceneMesh(const SceneArgs& a) {
+  const MeshOrder order = parseMeshOrder(a.meshOrder);  // before the load: a typo costs nothing
+  Mesh mesh = loadAsGiven(a);
+  applyMeshOrder(mesh, order);
+  return mesh;
 }
 
 void parseSize(const std::string& text, int& w, int& h) {

@@ -19,6 +19,7 @@ struct SceneArgs {
   std::string qFile;       // PLOT3D Q file
   std::string scalar;      // VTK array / PLOT3D scalar
   std::string split = "5"; // PLOT3D: 5 or hex
+  std::string meshOrder = "input";  // input | hilbert (mesh_order.h)
   std::string size = "512x512";
   std::string dir, up, center;
   double width = 0;        // 0 = fitted

@@ -3,7 +3,7 @@ add_library(umvr_common STATIC
   cell_split.cpp hard_scenes.cpp image.cpp irregular_scenes.cpp integrator.cpp memory.cpp mesh.cpp mesh_info.cpp options.cpp orientation.cpp predicates.cpp
   stats.cpp synthetic.cpp transfer_function.cpp paraview_tf.cpp use_set.cpp view.cpp orbit.cpp
   atomic_file.cpp diagnostics.cpp mesh_io.cpp mesh_io_off.cpp mesh_io_vtk.cpp mesh_io_tetgen.cpp mesh_io_plot3d.cpp text_reader.cpp
-  mesh_io_vtu.cpp module_loader.cpp data_files.cpp sha256.cpp)
+  mesh_io_vtu.cpp module_loader.cpp data_files.cpp sha256.cpp mesh_order.cpp)
 # The raw-data lookup falls back to the configured source tree when UMVR_SOURCE_DIR is unset.
 set_source_files_properties(data_files.cpp PROPERTIES COMPILE_DEFINITIONS "UMVR_SOURCE_DIR_DEFAULT=\"${PROJECT_SOURCE_DIR}\"")
 target_include_directories(umvr_common PUBLIC ${PROJECT_SOURCE_DIR}/algorithms)
