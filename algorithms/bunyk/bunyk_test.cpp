@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -19,9 +20,21 @@
 #include "../reference/compare.h"
 #include "bunyk.h"
 #include "bunyk_topology.h"
+#include "bunyk_walk.h"
 
 namespace umvr {
 namespace {
+
+// The exit test reads each tet face as two edges and one negated without forming the
+// negation: it must answer exactly as the closed test on the negated value, for signed
+// zeros, infinities and NaN too.
+TEST(Bunyk, FlippedInsideTestIsTheInsideTestOfTheNegatedEdge) {
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  const float values[] = {-inf, -1.0f, -1e-30f, -0.0f, 0.0f, 1e-30f, 2.0f, inf, nan};
+  for (float x : values)
+    for (float y : values)
+      for (float z : values) EXPECT_EQ(bunykInsideFlipped(x, y, z), bunykInside(x, y, -z)) << x << " " << y << " " << z;
+}
 
 std::unique_ptr<Renderer> bunyk(const std::string& precision, const std::string& exit = "progress") {
   Options o;

@@ -37,6 +37,12 @@ inline bool bunykInside(Real e0, Real e1, Real e2) {
   return (e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0);
 }
 
+// bunykInside(e0, e1, -e2) without forming -e2 (the same answer, NaN and -0 included).
+template <class Real>
+inline bool bunykInsideFlipped(Real e0, Real e1, Real e2) {
+  return (e0 >= 0 && e1 >= 0 && e2 <= 0) || (e0 <= 0 && e1 <= 0 && e2 >= 0);
+}
+
 template <class Real>
 class BunykWalker {
  public:
@@ -147,7 +153,10 @@ class BunykWalker {
   }
 
   // Tetrahedron: the six edge functions of the cell's four projected vertices serve all
-  // four faces (face k is opposite local vertex k, kTetFaces order).
+  // four faces (face k is opposite local vertex k, kTetFaces order: 0 {e12, e23, -e13},
+  // 1 {e03, -e23, -e02}, 2 {e01, e13, -e03}, 3 {e02, -e12, -e01}). The closed test is the
+  // same under negating all three edges, so each face reads as two edges and one negated
+  // (bunykInsideFlipped), with no negated copies.
   std::uint32_t tetExit(std::uint32_t cell, std::uint32_t entryFace, Real pu, Real pv, Real depth, Real& exitDepth,
                         FrameStats& stats) const {
     const std::uint32_t* cv = mesh_.cell(cell);
@@ -155,16 +164,18 @@ class BunykWalker {
     const Real e01 = bunykEdgeCanonical(cv[0], a, cv[1], b, pu, pv), e02 = bunykEdgeCanonical(cv[0], a, cv[2], c, pu, pv);
     const Real e03 = bunykEdgeCanonical(cv[0], a, cv[3], d, pu, pv), e12 = bunykEdgeCanonical(cv[1], b, cv[2], c, pu, pv);
     const Real e13 = bunykEdgeCanonical(cv[1], b, cv[3], d, pu, pv), e23 = bunykEdgeCanonical(cv[2], c, cv[3], d, pu, pv);
-    // Face k's triangle edges, each as (from, to) of kTetFaces[k].
-    const Real edges[4][3] = {{e12, e23, -e13}, {e03, -e23, -e02}, {e01, e13, -e03}, {e02, -e12, -e01}};
     const std::uint32_t* cf = cellFaces_ + std::size_t(cell) * 4;
     ExitChoice choice;
     bool onEdge = false;
-    for (int k = 0; k < 4; ++k) {
-      if (cf[k] == entryFace || !bunykInside(edges[k][0], edges[k][1], edges[k][2])) continue;
-      onEdge |= edges[k][0] == 0 || edges[k][1] == 0 || edges[k][2] == 0;
+    auto face = [&](int k, Real x, Real y, Real negated) __attribute__((always_inline)) {
+      if (cf[k] == entryFace || !bunykInsideFlipped(x, y, negated)) return;
+      onEdge |= x == 0 || y == 0 || negated == 0;
       consider(cf[k], pu, pv, depth, choice);
-    }
+    };
+    face(0, e12, e23, e13);
+    face(1, e23, e02, e03);
+    face(2, e01, e13, e03);
+    face(3, e12, e01, e02);
     return choose(choice, depth, exitDepth, onEdge, stats);
   }
 
