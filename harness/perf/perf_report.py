@@ -13,6 +13,7 @@ import sys
 import tempfile
 
 ALGORITHMS = ["vfray", "bunyk", "meray", "emeray", "zsweep"]
+KEEP_MARKER = "<!-- make perf keeps what follows -->"
 
 
 def fail(msg):
@@ -87,9 +88,16 @@ def main():
     for name, d, steps, cpu, wall, cgSteps, ir, d1, ll in rows:
         lines.append(f"| {name} | {d} | {steps} | {1e9 * cpu / steps:.1f} | {cpu:.3f} | {wall:.3f} | {cgSteps} "
                      f"| {ir / cgSteps:.0f} | {d1 / cgSteps:.2f} | {ll / cgSteps:.3f} |")
+    # Notes below the marker (targets, comparisons measured by other commands) survive a rerun.
+    kept = ""
+    if os.path.exists(a.out):
+        with open(a.out) as f:
+            old = f.read()
+        if KEEP_MARKER in old:
+            kept = "\n" + old[old.index(KEEP_MARKER):]
     os.makedirs(os.path.dirname(a.out) or ".", exist_ok=True)
     with open(a.out + ".tmp", "w") as f:
-        f.write("\n".join(lines) + "\n")
+        f.write("\n".join(lines) + "\n" + kept)
     os.replace(a.out + ".tmp", a.out)
     print(f"perf: wrote {a.out}")
 
