@@ -92,11 +92,18 @@ void expectRelabelling(const Mesh& before, const Mesh& after, const MeshRenumber
   }
 }
 
+// A renumbered copy of `before`, checked to be a relabelling of it.
+Mesh renumberedCopy(const Mesh& before, MeshRenumbering& r) {
+  Mesh after = before;
+  r = renumberAlongHilbert(after);
+  expectRelabelling(before, after, r);
+  return after;
+}
+
 TEST(MeshOrder, RenumberingIsARelabellingThatBringsCellVerticesTogether) {
   const Mesh before = shuffledGrid(GridSplit::Tet5);
-  Mesh after = before;
-  const MeshRenumbering r = renumberAlongHilbert(after);
-  expectRelabelling(before, after, r);
+  MeshRenumbering r;
+  const Mesh after = renumberedCopy(before, r);
   EXPECT_EQ(after.zeroVolumeCells, before.zeroVolumeCells);
   for (std::size_t c = 0; c < after.cellCount(); ++c) EXPECT_GT(cellVolume(after, c), 0) << c;
   EXPECT_LT(meanIdSpread(after), 0.25 * meanIdSpread(before));
@@ -105,9 +112,8 @@ TEST(MeshOrder, RenumberingIsARelabellingThatBringsCellVerticesTogether) {
 // Hex meshes keep their vertex ids (a quad's smallest id picks its diagonal); cells move.
 TEST(MeshOrder, HexMeshesKeepTheirVertexIds) {
   const Mesh before = shuffledGrid(GridSplit::Hex);
-  Mesh after = before;
-  const MeshRenumbering r = renumberAlongHilbert(after);
-  expectRelabelling(before, after, r);
+  MeshRenumbering r;
+  const Mesh after = renumberedCopy(before, r);
   EXPECT_EQ(after.points, before.points);
   for (std::size_t v = 0; v < r.newVertexOfOld.size(); ++v) EXPECT_EQ(r.newVertexOfOld[v], v);
   EXPECT_FALSE(std::is_sorted(r.oldCellOfNew.begin(), r.oldCellOfNew.end()));
