@@ -74,9 +74,13 @@ nlohmann::json buildContext() {
     }
   char host[256] = {0};
   gethostname(host, sizeof host - 1);
+  // How busy the machine was when the run started (the matrix's previous cell counts about
+  // 1): a timing taken well above the core count is noise, and a reader can see it.
+  double load = -1;
+  std::ifstream("/proc/loadavg") >> load;
   return {{"gitSha", kUmvrGitSha},     {"compiler", kUmvrCompiler}, {"flags", kUmvrFlags},
           {"buildType", kUmvrBuildType}, {"build", kUmvrBuildKind}, {"cpu", cpu},              {"host", host},
-          {"hardwareThreads", sysconf(_SC_NPROCESSORS_ONLN)}};
+          {"hardwareThreads", sysconf(_SC_NPROCESSORS_ONLN)}, {"loadAverage1m", load}};
 }
 
 }  // namespace umvr

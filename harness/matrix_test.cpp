@@ -432,6 +432,7 @@ TEST_F(HarnessTest, TinyMatrixWritesEveryFieldAndARerunSkipsDoneCells) {
     }
     for (const char* k : {"gitSha", "compiler", "flags", "cpu", "buildType", "build"})
       EXPECT_FALSE(j["context"][k].get<std::string>().empty()) << k;
+    EXPECT_GE(j["context"]["loadAverage1m"].get<double>(), 0.0) << "the load when the run started";
     EXPECT_GT(j["rss"]["peakBytes"].get<std::uint64_t>(), 0u);
     EXPECT_EQ(j["rss"]["baselinePeakBytes"].get<std::uint64_t>(), baseRss);
     EXPECT_EQ(j["rss"]["aboveBaselineBytes"].get<std::uint64_t>(),
