@@ -33,4 +33,4 @@ scaling: build datasets
 	$(PY) harness/scaling/scaling_report.py --umvr $(UMVR) --size $(SCALING_SIZE) \
 	  $(if $(THREADS),--threads $(THREADS)) $(if $(RANKS),--ranks $(RANKS)) \
 	  $(if $(DATASETS),--datasets $(DATASETS)) $(if $(ALGORITHMS),--algorithms $(ALGORITHMS))
-	$(PY) plots/plot_scaling.py
+	$(PY) plots/plot_scaling.py && cp plots/out/scaling.png results/figures/scaling.png

@@ -108,13 +108,18 @@ def main():
     if not runs:
         fail(f"no results under {raw}")
     ctx = context or {}
+    loads = [j.get("context", {}).get("loadAverage1m") for j in runs.values()]
+    loads = [x for x in loads if isinstance(x, (int, float)) and x >= 0]
+    load_note = (f" Load average when the runs started: {min(loads):.2f} to {max(loads):.2f} "
+                 f"(above {os.cpu_count()} the machine was shared and the times are noise)." if loads else "")
     lines = ["# Scaling: threads and MPI ranks", "",
              f"Written by `make scaling` (harness/scaling/scaling_report.py) from `{raw}/`. "
              f"Machine: {ctx.get('cpu', platform.processor() or 'unknown')}, {os.cpu_count()} logical cores "
              f"(host `{ctx.get('host', host)}`); git {ctx.get('gitSha', '?')}, build {ctx.get('build', '?')}. "
              f"{a.size}^2, {a.integrator}, default views, median of {a.repeat} frames (wall time of the render; "
              "with ranks, from their common start until rank 0 holds the assembled image). "
-             "Each cell: seconds (speedup over 1 thread, 1 rank). The paper's tables use one thread and one rank.",
+             "Each cell: seconds (speedup over 1 thread, 1 rank). The paper's tables use one thread and one rank."
+             + load_note,
              ""]
     thread_cols = [t for t in a.threads]
     rank_cols = [r for r in a.ranks if r > 1]
