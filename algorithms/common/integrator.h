@@ -59,6 +59,18 @@ struct SegmentCarry {
   TfSample sample{0, 0, 0, 0};
 };
 
+// The control points one segment examines, counted (searching for its scalars' intervals and
+// splitting at the points between them): tests bound a segment's work by the points it
+// crosses, whatever the transfer function's size. NoWorkCount, the renderers', compiles to
+// nothing.
+struct NoWorkCount {
+  void operator()() const {}
+};
+struct WorkCount {
+  std::size_t steps = 0;
+  void operator()() { ++steps; }
+};
+
 class Integrator {
  public:
   Integrator(IntegratorKind kind, TransferFunction tf, bool earlyTermination = false);
@@ -73,12 +85,20 @@ class Integrator {
 
   // Integrate the segment of length `length` whose scalar goes linearly from sFront to
   // sBack, and composite it behind `px`. Returns the number of linear pieces. Inline: it is
-  // called once per cell step by every algorithm.
-  int segment(double length, double sFront, double sBack, Rgba& px, SegmentCarry& carry) const;
+  // called once per cell step by every algorithm. Its cost is one piece per control point
+  // strictly inside the segment, plus a binary search (log2 of the points) when sFront is
+  // not the carried scalar: never a scan of the whole transfer function.
+  int segment(double length, double sFront, double sBack, Rgba& px, SegmentCarry& carry) const {
+    NoWorkCount none;
+    return segment(length, sFront, sBack, px, carry, none);
+  }
   int segment(double length, double sFront, double sBack, Rgba& px) const {
     SegmentCarry carry;
     return segment(length, sFront, sBack, px, carry);
   }
+  // The same, counting the control points examined into `count` (for tests).
+  template <class Count>
+  int segment(double length, double sFront, double sBack, Rgba& px, SegmentCarry& carry, Count& count) const;
 
   // One linear piece with front/back samples (inline: every segment composites at least one).
   PieceResult piece(double length, const TfSample& f, const TfSample& b) const;
@@ -90,23 +110,36 @@ class Integrator {
     double s0;
     TfSample value, slope;
   };
-  // The interval of s, searched from interval k (the neighbour's, usually the same one).
-  int locateFrom(int k, double s) const {
+  // The interval of s, searched from interval k (the neighbour's, usually the same one): one
+  // step per control point between them.
+  template <class Count>
+  int locateFrom(int k, double s, Count& count) const {
     if (!(s == s)) return -1;  // NaN: as locate
     const int n = int(breaks_.size());
-    while (k + 1 < n && breaks_[std::size_t(k + 1)] <= s) ++k;
-    while (k >= 0 && breaks_[std::size_t(k)] > s) --k;
+    while (k + 1 < n && breaks_[std::size_t(k + 1)] <= s) ++k, count();
+    while (k >= 0 && breaks_[std::size_t(k)] > s) --k, count();
     return k;
   }
-  int locate(double s) const {
-    int k = 0;
-    const int n = int(breaks_.size());
+  // The interval of s: a scan of up to 8 points, else a binary search (std::upper_bound's,
+  // written out so that its steps are counted).
+  template <class Count>
+  int locate(double s, Count& count) const {
+    std::size_t k = 0;
+    const std::size_t n = breaks_.size();
     if (n <= 8) {
-      while (k < n && breaks_[std::size_t(k)] <= s) ++k;
+      while (k < n && breaks_[k] <= s) ++k, count();
     } else {
-      k = int(std::upper_bound(breaks_.begin(), breaks_.end(), s) - breaks_.begin());
+      for (std::size_t len = n; len > 0; count()) {
+        const std::size_t half = len / 2;
+        if (s < breaks_[k + half]) {
+          len = half;
+        } else {
+          k += half + 1;
+          len -= half + 1;
+        }
+      }
     }
-    return k - 1;  // -1: below the first control point
+    return int(k) - 1;  // -1: below the first control point
   }
   TfSample sampleIn(int k, double s) const {
     const Interval& iv = intervals_[std::size_t(k + 1)];
@@ -176,11 +209,12 @@ inline PieceResult Integrator::piece(double D, const TfSample& f, const TfSample
   return {f.r * wf + b.r * wb, f.g * wf + b.g * wb, f.b * wf + b.b * wb, alpha};
 }
 
-inline int Integrator::segment(double D, double sf, double sb, Rgba& px, SegmentCarry& carry) const {
+template <class Count>
+inline int Integrator::segment(double D, double sf, double sb, Rgba& px, SegmentCarry& carry, Count& count) const {
   if (!(D > 0)) return 0;
   if (kind_ == IntegratorKind::Midpoint) {
     const double sm = 0.5 * (sf + sb);
-    const TfSample m = sampleIn(locate(sm), sm);
+    const TfSample m = sampleIn(locate(sm, count), sm);
     compositePiece(D, m, m, px);
     return 1;
   }
@@ -190,10 +224,10 @@ inline int Integrator::segment(double D, double sf, double sb, Rgba& px, Segment
     kf = carry.k;
     f = carry.sample;
   } else {
-    kf = locate(sf);
+    kf = locate(sf, count);
     f = sampleIn(kf, sf);
   }
-  const int kb = locateFrom(kf, sb);
+  const int kb = locateFrom(kf, sb, count);
   const TfSample back = sampleIn(kb, sb);
   carry = {sb, kb, back};
   if (kf == kb) {
@@ -208,6 +242,7 @@ inline int Integrator::segment(double D, double sf, double sb, Rgba& px, Segment
   double t0 = 0.0;
   int pieces = 0;
   for (int k = rising ? kf + 1 : kf; rising ? k <= kb : k > kb; k += step) {
+    count();
     const double sk = breaks_[std::size_t(k)];
     if (!(lo < sk && sk < hi)) continue;
     const double t1 = (sk - sf) * inv;

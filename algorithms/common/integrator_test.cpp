@@ -4,9 +4,11 @@
 
 #include "error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
+#include <vector>
 
 namespace umvr {
 namespace {
@@ -188,6 +190,72 @@ TEST(Integrator, CarryGivesTheSameSegments) {
       }
     }
   }
+}
+
+// A segment's work is bounded by the control points inside it (and a binary search when it
+// does not start at the carried scalar), not by the transfer function's 200,001 points: a
+// scan of the whole function on each segment made every renderer crawl.
+TEST(Integrator, SegmentWorkIsBoundedByTheControlPointsCrossed) {
+  const int n = 200001;
+  std::vector<TfPoint> points;
+  for (int i = 0; i < n; ++i) {
+    const double s = double(i) / (n - 1);
+    points.push_back({s, s, 1 - s, 0.5, 2 * s});
+  }
+  const Integrator integ(IntegratorKind::Exact, TransferFunction(points));
+  const auto& breaks = integ.transferFunction().points();
+  auto inside = [&](double a, double b) {
+    return std::size_t(std::count_if(breaks.begin(), breaks.end(), [&](const TfPoint& p) {
+      return std::min(a, b) < p.s && p.s < std::max(a, b);
+    }));
+  };
+  const std::size_t search = 2 * std::size_t(std::ceil(std::log2(double(n)))) + 2;
+  SegmentCarry carry;
+  Rgba px;
+  // Rising, falling, a jump (stale carry), beyond both ends, and a long segment.
+  const std::vector<std::pair<double, double>> segments = {
+      {0.3, 0.300017}, {0.300017, 0.29999}, {0.71, 0.7100001}, {0.7100001, 0.70998}, {1.2, 1.5}, {-0.4, -0.1},
+      {-0.1, 0.02}};
+  for (const auto& [sf, sb] : segments) {
+    const bool carried = sf == carry.s;
+    WorkCount work;
+    const int pieces = integ.segment(0.1, sf, sb, px, carry, work);
+    const std::size_t crossed = inside(sf, sb);
+    EXPECT_EQ(std::size_t(pieces), crossed + 1) << sf << " -> " << sb;
+    EXPECT_LE(work.steps, 2 * crossed + 2 + (carried ? 0 : search)) << sf << " -> " << sb;
+  }
+}
+
+// Splitting at collinear control points changes a ray's colour only by rounding: rays through
+// 200,001 points sampled from a 3-point function (its kink among them) against the function.
+TEST(Integrator, ManyCollinearPointsGiveTheSmallFunctionsColour) {
+  const TransferFunction small({{0, 0.2, 0.8, 0.5, 0.4}, {0.5, 1, 0.3, 0.1, 8}, {1, 0.1, 0.1, 0.9, 2}});
+  std::vector<TfPoint> points;
+  for (int i = 0; i < 200001; ++i) {
+    const double s = i / 200000.0;
+    const TfSample v = small(s);
+    points.push_back({s, v.r, v.g, v.b, v.tau});
+  }
+  const Integrator a(IntegratorKind::Exact, small), b(IntegratorKind::Exact, TransferFunction(points));
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-0.1, 1.1), len(0, 0.05);
+  double worst = 0;
+  for (int ray = 0; ray < 20; ++ray) {
+    Rgba pa, pb;
+    SegmentCarry ca, cb;
+    double s = u(rng);
+    for (int step = 0; step < 40; ++step) {
+      const double next = s + 0.1 * (u(rng) - 0.5), D = len(rng);
+      a.segment(D, s, next, pa, ca);
+      b.segment(D, s, next, pb, cb);
+      s = next;
+    }
+    worst = std::max({worst, std::fabs(pa.r - pb.r), std::fabs(pa.g - pb.g), std::fabs(pa.b - pb.b),
+                      std::fabs(pa.a - pb.a)});
+    EXPECT_GT(pa.a, 0.05);
+  }
+  std::printf("200,001 collinear points: max abs colour difference %.3g\n", worst);
+  EXPECT_LE(worst, 1e-12);
 }
 
 // The table integrators take alpha as 1 - exp(-x) (exp is cheaper than expm1); measured

@@ -36,18 +36,26 @@ std::vector<double> tuples(const json& preset, const char* key, std::size_t stri
   return v;
 }
 
-// Piecewise-linear interpolation of component `c` of the tuples at x (clamped outside).
+// Piecewise-linear interpolation of component `c` of the tuples at x (clamped outside), in
+// the first piece whose end is at or after x. Found by binary search: a scan per point made
+// loading a preset quadratic in its points (39 s for 200,001).
 double interpolate(const std::vector<double>& t, std::size_t stride, std::size_t c, double x) {
   const std::size_t n = t.size() / stride;
   if (x <= t[0]) return t[c];
-  for (std::size_t k = 1; k < n; ++k) {
-    const double x0 = t[(k - 1) * stride], x1 = t[k * stride];
-    if (x <= x1) {
-      const double w = x1 > x0 ? (x - x0) / (x1 - x0) : 1;
-      return t[(k - 1) * stride + c] * (1 - w) + t[k * stride + c] * w;
+  std::size_t k = 1;
+  for (std::size_t len = n - 1; len > 0;) {
+    const std::size_t half = len / 2;
+    if (t[(k + half) * stride] < x) {
+      k += half + 1;
+      len -= half + 1;
+    } else {
+      len = half;
     }
   }
-  return t[(n - 1) * stride + c];
+  if (k == n) return t[(n - 1) * stride + c];
+  const double x0 = t[(k - 1) * stride], x1 = t[k * stride];
+  const double w = x1 > x0 ? (x - x0) / (x1 - x0) : 1;
+  return t[(k - 1) * stride + c] * (1 - w) + t[k * stride + c] * w;
 }
 
 }  // namespace
