@@ -4,6 +4,7 @@
 // pixels printed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -67,23 +68,34 @@ TEST_P(IrregularScenes, AgreeWithTheReference) {
   }
 }
 
+// Every algorithm with its default options, and VF-Ray and Bunyk in their other precision.
+std::vector<std::pair<std::string, std::string>> precisionVariants() {
+  std::vector<std::pair<std::string, std::string>> variants;
+  for (const auto& a : algorithms()) variants.emplace_back(a.key, "");
+  variants.emplace_back("vfray", "precision=float");
+  variants.emplace_back("bunyk", "precision=double");
+  return variants;
+}
+
 // Colours up to kMaxColour and any finite tau give no NaN pixel (colours near 1e308 gave
-// NaN in all six algorithms; the transfer function now refuses them).
-TEST_P(IrregularScenes, NoNanFromExtremeTransferFunctions) {
+// NaN in all six algorithms; the transfer function now refuses them), in every precision.
+TEST(ExtremeTransferFunctions, NoNanInAnyAlgorithmOrPrecision) {
   const Mesh mesh = makeShape("tunnel", 4, GridSplit::Tet5);
   const View view = fitView(mesh, {-0.3, -0.4, -1}, {0, 1, 0}, 24, 24);
   EXPECT_THROW(TransferFunction({{0, 1e308, 1e308, 1e308, 1}, {1, 1e308, 1e308, 1e308, 2}}), InputError);
-  for (double tau : {1e-300, 1.0, 1e300, 1.7e308}) {
-    const double c = kMaxColour;
-    const TransferFunction tf({{0, c, c, c, tau}, {1, c, 0, c, tau}});
-    CountingResource memory;
-    auto r = createRenderer(GetParam(), Options{});
-    r->prepare(mesh, memory);
-    Image image(24, 24);
-    FrameStats stats;
-    r->render(view, Integrator(IntegratorKind::Exact, tf), image, stats);
-    EXPECT_EQ(image.nanPixels(), 0u) << "tau " << tau;
-    EXPECT_GT(stats.rays, 0u);
+  for (const auto& [key, option] : precisionVariants()) {
+    for (double tau : {1e-300, 1.0, 1e300, 1.7e308}) {
+      const double c = kMaxColour;
+      const TransferFunction tf({{0, c, c, c, tau}, {1, c, 0, c, tau}});
+      CountingResource memory;
+      auto r = createRenderer(key, option.empty() ? Options{} : Options::parse({option}));
+      r->prepare(mesh, memory);
+      Image image(24, 24);
+      FrameStats stats;
+      r->render(view, Integrator(IntegratorKind::Exact, tf), image, stats);
+      EXPECT_EQ(image.nanPixels(), 0u) << key << " " << option << " tau " << tau;
+      EXPECT_GT(stats.rays, 0u);
+    }
   }
 }
 
@@ -113,6 +125,48 @@ TEST(FloatPrecision, RefusesDepthsOutsideItsRange) {
         ADD_FAILURE() << key << " rendered a mesh scaled by " << scale << " in single precision";
       } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("precision=float"), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
+// Every algorithm in each of its precisions renders a mesh scaled by 1e-150 or 1e120 (tau
+// scaled with it, so the optical depths stay) as the reference does, or, in single
+// precision, refuses it naming the option: never a blank or NaN image.
+TEST(ExtremeScales, EveryAlgorithmAndPrecisionRendersOrRefuses) {
+  const auto variants = precisionVariants();
+  for (double scale : {1e-150, 1e120}) {
+    Mesh mesh = makeShape("cavity", 4, GridSplit::Tet5);
+    transformMesh(mesh, scale, {0, 0, 0});
+    const View view = fitView(mesh, {-0.3, -0.4, -1}, {0, 1, 0}, 20, 20);
+    const auto [lo, hi] = mesh.scalarRange();
+    TransferFunction tf = TransferFunction::preset("default", lo, hi, mesh.bounds().diagonal());
+    const HardScene scene{"cavity scaled", "extreme scale", std::move(mesh), view, std::move(tf), false};
+    for (const auto& [key, option] : variants) {
+      const std::string what = key + " " + option + " at scale " + (scale < 1 ? "1e-150" : "1e120");
+      const bool single = option == "precision=float" || (key == "bunyk" && option.empty());
+      CountingResource memory;  // outlives the renderer
+      auto r = createRenderer(key, option.empty() ? Options{} : Options::parse({option}));
+      const bool robust = r->capabilities().robustDegeneracies;
+      Agreement a;
+      try {
+        a = compareWithReference(*r, memory, scene);
+      } catch (const InputError& e) {
+        EXPECT_TRUE(single) << what << ": " << e.what();
+        EXPECT_NE(std::string(e.what()).find("precision=float"), std::string::npos) << e.what();
+        continue;
+      }
+      EXPECT_FALSE(single) << what << " rendered in single precision";
+      EXPECT_EQ(a.image.nanPixels(), 0u) << what;
+      float alpha = 0;
+      for (std::size_t i = 3; i < a.referenceImage.data().size(); i += 4)
+        alpha = std::max(alpha, a.referenceImage.data()[i]);
+      EXPECT_GT(alpha, 0.5f) << "the reference image of the scaled mesh must not be clear";
+      if (robust || key == "reference") {
+        EXPECT_LE(a.maxAbsDiff, 1e-6) << what << " (" << a.pixelsOver1e6 << " pixels)";
+        EXPECT_EQ(a.stats.unresolvedPixels, 0u) << what;
+      } else {
+        std::printf("%s: %zu pixels off by more than 1e-3 (max %.3g)\n", what.c_str(), a.wrongPixels, a.maxAbsDiff);
       }
     }
   }
