@@ -10,6 +10,7 @@
 #include "common/registry.h"
 #include "common/synthetic.h"
 #include "reference/compare.h"
+#include "reference_agreement.h"
 
 namespace umvr {
 namespace {
@@ -109,17 +110,8 @@ TEST_P(EveryAlgorithm, HardScenes) {
   if (key == "reference") GTEST_SKIP() << "the reference is the oracle";
   auto probe = createRenderer(key, Options{});
   const Capabilities caps = probe->capabilities();
-  for (const HardScene& scene : hardScenes(21)) {
-    if (scene.mesh.cellType == CellType::Hex && !caps.hexes) continue;
-    CountingResource memory;
-    auto r = createRenderer(key, Options{});
-    const Agreement a = compareWithReference(*r, memory, scene);
-    EXPECT_EQ(a.image.nanPixels(), 0u) << scene.name;
-    if (caps.robustDegeneracies) {
-      EXPECT_LE(a.maxAbsDiff, 1e-6) << key << " on " << scene.name;
-      EXPECT_EQ(a.stats.unresolvedPixels, 0u) << key << " on " << scene.name;
-    }
-  }
+  for (const HardScene& scene : hardScenes(21))
+    if (scene.mesh.cellType != CellType::Hex || caps.hexes) checkAgainstReference(key, Options{}, scene);
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, EveryAlgorithm, ::testing::ValuesIn(keys()),

@@ -14,6 +14,7 @@
 #include "common/registry.h"
 #include "common/synthetic.h"
 #include "reference/compare.h"
+#include "reference_agreement.h"
 
 namespace umvr {
 namespace {
@@ -52,20 +53,8 @@ TEST(IrregularSceneList, HasTheTetGenMeshes) {
 TEST_P(IrregularScenes, AgreeWithTheReference) {
   const std::string key = GetParam();
   const Capabilities caps = createRenderer(key, Options{})->capabilities();
-  for (const HardScene& scene : scenes()) {
-    if (scene.mesh.cellType == CellType::Hex && !caps.hexes) continue;
-    CountingResource memory;
-    auto r = createRenderer(key, Options{});
-    const Agreement a = compareWithReference(*r, memory, scene);
-    EXPECT_EQ(a.image.nanPixels(), 0u) << scene.name;
-    if (caps.robustDegeneracies) {
-      EXPECT_LE(a.maxAbsDiff, 1e-6) << key << " on " << scene.name << " (" << a.pixelsOver1e6 << " pixels)";
-      EXPECT_EQ(a.stats.unresolvedPixels, 0u) << key << " on " << scene.name;
-    } else {
-      std::printf("%s on %s: %zu pixels off by more than 1e-3 (max %.3g)\n", key.c_str(), scene.name.c_str(),
-                  a.wrongPixels, a.maxAbsDiff);
-    }
-  }
+  for (const HardScene& scene : scenes())
+    if (scene.mesh.cellType != CellType::Hex || caps.hexes) checkAgainstReference(key, Options{}, scene);
 }
 
 // Every algorithm with its default options, and VF-Ray and Bunyk in their other precision.
@@ -141,33 +130,24 @@ TEST(ExtremeScales, EveryAlgorithmAndPrecisionRendersOrRefuses) {
     const View view = fitView(mesh, {-0.3, -0.4, -1}, {0, 1, 0}, 20, 20);
     const auto [lo, hi] = mesh.scalarRange();
     TransferFunction tf = TransferFunction::preset("default", lo, hi, mesh.bounds().diagonal());
-    const HardScene scene{"cavity scaled", "extreme scale", std::move(mesh), view, std::move(tf), false};
+    const HardScene scene{std::string("cavity scaled by ") + (scale < 1 ? "1e-150" : "1e120"), "extreme scale",
+                          std::move(mesh), view, std::move(tf), false};
     for (const auto& [key, option] : variants) {
-      const std::string what = key + " " + option + " at scale " + (scale < 1 ? "1e-150" : "1e120");
+      const std::string what = key + " " + option + " on " + scene.name;
       const bool single = option == "precision=float" || (key == "bunyk" && option.empty());
-      CountingResource memory;  // outlives the renderer
-      auto r = createRenderer(key, option.empty() ? Options{} : Options::parse({option}));
-      const bool robust = r->capabilities().robustDegeneracies;
       Agreement a;
       try {
-        a = compareWithReference(*r, memory, scene);
+        a = checkAgainstReference(key, option.empty() ? Options{} : Options::parse({option}), scene);
       } catch (const InputError& e) {
         EXPECT_TRUE(single) << what << ": " << e.what();
         EXPECT_NE(std::string(e.what()).find("precision=float"), std::string::npos) << e.what();
         continue;
       }
       EXPECT_FALSE(single) << what << " rendered in single precision";
-      EXPECT_EQ(a.image.nanPixels(), 0u) << what;
       float alpha = 0;
       for (std::size_t i = 3; i < a.referenceImage.data().size(); i += 4)
         alpha = std::max(alpha, a.referenceImage.data()[i]);
       EXPECT_GT(alpha, 0.5f) << "the reference image of the scaled mesh must not be clear";
-      if (robust || key == "reference") {
-        EXPECT_LE(a.maxAbsDiff, 1e-6) << what << " (" << a.pixelsOver1e6 << " pixels)";
-        EXPECT_EQ(a.stats.unresolvedPixels, 0u) << what;
-      } else {
-        std::printf("%s: %zu pixels off by more than 1e-3 (max %.3g)\n", what.c_str(), a.wrongPixels, a.maxAbsDiff);
-      }
     }
   }
 }
