@@ -6,6 +6,7 @@
 
 #include "cell_topology.h"
 #include "error.h"
+#include "orientation.h"
 
 namespace umvr {
 namespace {
@@ -110,6 +111,26 @@ RealCell realCell(std::size_t c, VtkCellType t, std::span<const std::uint32_t> i
   return cell;
 }
 
+// The last `made` tets of mesh.cells, coned from `apex` over cell c's faces, must all turn the
+// same way (the loader reorients a cell given inside out, tet by tet). Both orientations mean
+// the cell is not star-shaped from its apex (concave or twisted): its tets would overlap and
+// render a silently wrong image, so it is refused.
+void checkConeOrientation(const Mesh& mesh, std::size_t made, std::uint32_t apex, std::size_t c, VtkCellType t,
+                          std::span<const std::uint32_t> ids, const std::string& source) {
+  std::size_t positive = 0, negative = 0;
+  const std::uint32_t* v = mesh.cells.data() + (mesh.cells.size() - 4 * made);
+  for (std::size_t k = 0; k < made; ++k, v += 4) {
+    const int sign = orient3dSign(mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]], mesh.points[v[3]]);
+    positive += sign > 0;
+    negative += sign < 0;
+  }
+  if (positive && negative)
+    throw inputError(source, 0, describe(c, t, ids) + " is not star-shaped from its vertex " + std::to_string(apex) +
+                                    " (concave or twisted): split into tets from it, " + std::to_string(positive) +
+                                    " turn one way and " + std::to_string(negative) +
+                                    " the other, and would overlap; write it as tetrahedra");
+}
+
 std::string plural(std::uint64_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
@@ -210,6 +231,8 @@ CellSplitReport assembleCells(Mesh& mesh, const CellList& cells, const std::stri
           ++made;
         }
       }
+      const std::span<const std::uint32_t> ids(cells.ids.data() + cells.offsets[c], cells.offsets[c + 1] - cells.offsets[c]);
+      checkConeOrientation(mesh, made, apex, c, VtkCellType(cells.types[c]), ids, source);
     }
     if (sourceCell) sourceCell->insert(sourceCell->end(), made, c);
     if (r.kind == VtkCellType::Tet) continue;

@@ -5,7 +5,9 @@
 // cell_topology.h), so the two cells sharing a quad split it the same way. A cell that
 // repeats an id is first turned into the cell it really is (a hex with a collapsed top is a
 // pyramid, one with two collapsed edges a wedge); what collapses to no cell is refused with
-// the file and the cell number (algorithms/common/README.md, "Cells").
+// the file and the cell number (algorithms/common/README.md, "Cells"), and so is a cell whose
+// tets, coned from its smallest id, would turn both ways (one not star-shaped from that vertex:
+// concave or twisted).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -40,7 +42,8 @@ struct CellSplitReport {
 // Fill mesh.cellType and mesh.cells from `cells` (ids already checked in range) and set
 // mesh.cellNote; `sourceCell`, when given, receives for every mesh cell the index of the cell
 // of `cells` it came from. Throws InputError naming `source` and the cell for a cell of
-// another type, a wrong id count, or ids that collapse to no cell.
+// another type, a wrong id count, ids that collapse to no cell, or a split cell whose tets
+// would turn both ways (mesh.points must be set).
 CellSplitReport assembleCells(Mesh& mesh, const CellList& cells, const std::string& source,
                               std::vector<std::uint64_t>* sourceCell = nullptr);
 

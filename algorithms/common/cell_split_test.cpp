@@ -131,6 +131,34 @@ TEST(CellSplit, RefusesWhatCollapsesToNoCell) {
   EXPECT_THROW(assembleCells(m, c, "x"), InputError);
 }
 
+// A hex whose corner 6 is pushed in towards vertex 3 is concave and not star-shaped from
+// vertex 0, the apex of its split: coned from it, some tets would turn inside out and overlap
+// the others. Refused with the file and the cell; the same hex given inside out (all its tets
+// turn one way, the loader reorients them) is split as before.
+TEST(CellSplit, RefusesACellWhoseTetsWouldTurnBothWays) {
+  Mesh m = mixedPoints();
+  m.points[6] = {0.2, 0.9, 0.2};
+  try {
+    assembleCells(m, mixedCells(), "dented.vtk");
+    ADD_FAILURE() << "a cell not star-shaped from its apex was split";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("dented.vtk"), std::string::npos) << what;
+    EXPECT_NE(what.find("cell 0 (hexahedron, ids 0 1 2 3 4 5 6 7) is not star-shaped from its vertex 0"),
+              std::string::npos)
+        << what;
+  }
+  Mesh mirrored = mixedPoints();
+  CellList cells;
+  cells.add(VtkCellType::Hex, {4, 5, 6, 7, 0, 1, 2, 3});
+  cells.add(VtkCellType::Tet, {4, 5, 12, 13});
+  assembleCells(mirrored, cells, "mirrored.vtk");
+  finalizeMesh(mirrored, "mirrored.vtk");
+  EXPECT_EQ(mirrored.reorientedCells, 6u);
+  const double tet = std::abs(tetVolume6(mirrored.points[4], mirrored.points[5], mirrored.points[12], mirrored.points[13])) / 6;
+  EXPECT_NEAR(totalVolume(mirrored), 1 + tet, 1e-12);
+}
+
 // Issue 12.3: a tet or hex mesh built by any loader that repeats an id is refused with the
 // cell number, not rendered wrong.
 TEST(CellSplit, FinalizeMeshRefusesRepeatedIds) {
