@@ -4,6 +4,7 @@
 // pixels printed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -13,6 +14,7 @@
 #include "common/registry.h"
 #include "common/synthetic.h"
 #include "reference/compare.h"
+#include "reference_agreement.h"
 
 namespace umvr {
 namespace {
@@ -51,39 +53,38 @@ TEST(IrregularSceneList, HasTheTetGenMeshes) {
 TEST_P(IrregularScenes, AgreeWithTheReference) {
   const std::string key = GetParam();
   const Capabilities caps = createRenderer(key, Options{})->capabilities();
-  for (const HardScene& scene : scenes()) {
-    if (scene.mesh.cellType == CellType::Hex && !caps.hexes) continue;
-    CountingResource memory;
-    auto r = createRenderer(key, Options{});
-    const Agreement a = compareWithReference(*r, memory, scene);
-    EXPECT_EQ(a.image.nanPixels(), 0u) << scene.name;
-    if (caps.robustDegeneracies) {
-      EXPECT_LE(a.maxAbsDiff, 1e-6) << key << " on " << scene.name << " (" << a.pixelsOver1e6 << " pixels)";
-      EXPECT_EQ(a.stats.unresolvedPixels, 0u) << key << " on " << scene.name;
-    } else {
-      std::printf("%s on %s: %zu pixels off by more than 1e-3 (max %.3g)\n", key.c_str(), scene.name.c_str(),
-                  a.wrongPixels, a.maxAbsDiff);
-    }
-  }
+  for (const HardScene& scene : scenes())
+    if (scene.mesh.cellType != CellType::Hex || caps.hexes) checkAgainstReference(key, Options{}, scene);
+}
+
+// Every algorithm with its default options, and VF-Ray and Bunyk in their other precision.
+std::vector<std::pair<std::string, std::string>> precisionVariants() {
+  std::vector<std::pair<std::string, std::string>> variants;
+  for (const auto& a : algorithms()) variants.emplace_back(a.key, "");
+  variants.emplace_back("vfray", "precision=float");
+  variants.emplace_back("bunyk", "precision=double");
+  return variants;
 }
 
 // Colours up to kMaxColour and any finite tau give no NaN pixel (colours near 1e308 gave
-// NaN in all six algorithms; the transfer function now refuses them).
-TEST_P(IrregularScenes, NoNanFromExtremeTransferFunctions) {
+// NaN in all six algorithms; the transfer function now refuses them), in every precision.
+TEST(ExtremeTransferFunctions, NoNanInAnyAlgorithmOrPrecision) {
   const Mesh mesh = makeShape("tunnel", 4, GridSplit::Tet5);
   const View view = fitView(mesh, {-0.3, -0.4, -1}, {0, 1, 0}, 24, 24);
   EXPECT_THROW(TransferFunction({{0, 1e308, 1e308, 1e308, 1}, {1, 1e308, 1e308, 1e308, 2}}), InputError);
-  for (double tau : {1e-300, 1.0, 1e300, 1.7e308}) {
-    const double c = kMaxColour;
-    const TransferFunction tf({{0, c, c, c, tau}, {1, c, 0, c, tau}});
-    CountingResource memory;
-    auto r = createRenderer(GetParam(), Options{});
-    r->prepare(mesh, memory);
-    Image image(24, 24);
-    FrameStats stats;
-    r->render(view, Integrator(IntegratorKind::Exact, tf), image, stats);
-    EXPECT_EQ(image.nanPixels(), 0u) << "tau " << tau;
-    EXPECT_GT(stats.rays, 0u);
+  for (const auto& [key, option] : precisionVariants()) {
+    for (double tau : {1e-300, 1.0, 1e300, 1.7e308}) {
+      const double c = kMaxColour;
+      const TransferFunction tf({{0, c, c, c, tau}, {1, c, 0, c, tau}});
+      CountingResource memory;
+      auto r = createRenderer(key, option.empty() ? Options{} : Options::parse({option}));
+      r->prepare(mesh, memory);
+      Image image(24, 24);
+      FrameStats stats;
+      r->render(view, Integrator(IntegratorKind::Exact, tf), image, stats);
+      EXPECT_EQ(image.nanPixels(), 0u) << key << " " << option << " tau " << tau;
+      EXPECT_GT(stats.rays, 0u);
+    }
   }
 }
 
@@ -114,6 +115,39 @@ TEST(FloatPrecision, RefusesDepthsOutsideItsRange) {
       } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("precision=float"), std::string::npos) << e.what();
       }
+    }
+  }
+}
+
+// Every algorithm in each of its precisions renders a mesh scaled by 1e-150 or 1e120 (tau
+// scaled with it, so the optical depths stay) as the reference does, or, in single
+// precision, refuses it naming the option: never a blank or NaN image.
+TEST(ExtremeScales, EveryAlgorithmAndPrecisionRendersOrRefuses) {
+  const auto variants = precisionVariants();
+  for (double scale : {1e-150, 1e120}) {
+    Mesh mesh = makeShape("cavity", 4, GridSplit::Tet5);
+    transformMesh(mesh, scale, {0, 0, 0});
+    const View view = fitView(mesh, {-0.3, -0.4, -1}, {0, 1, 0}, 20, 20);
+    const auto [lo, hi] = mesh.scalarRange();
+    TransferFunction tf = TransferFunction::preset("default", lo, hi, mesh.bounds().diagonal());
+    const HardScene scene{std::string("cavity scaled by ") + (scale < 1 ? "1e-150" : "1e120"), "extreme scale",
+                          std::move(mesh), view, std::move(tf), false};
+    for (const auto& [key, option] : variants) {
+      const std::string what = key + " " + option + " on " + scene.name;
+      const bool single = option == "precision=float" || (key == "bunyk" && option.empty());
+      Agreement a;
+      try {
+        a = checkAgainstReference(key, option.empty() ? Options{} : Options::parse({option}), scene);
+      } catch (const InputError& e) {
+        EXPECT_TRUE(single) << what << ": " << e.what();
+        EXPECT_NE(std::string(e.what()).find("precision=float"), std::string::npos) << e.what();
+        continue;
+      }
+      EXPECT_FALSE(single) << what << " rendered in single precision";
+      float alpha = 0;
+      for (std::size_t i = 3; i < a.referenceImage.data().size(); i += 4)
+        alpha = std::max(alpha, a.referenceImage.data()[i]);
+      EXPECT_GT(alpha, 0.5f) << "the reference image of the scaled mesh must not be clear";
     }
   }
 }
