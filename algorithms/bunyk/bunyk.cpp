@@ -174,12 +174,12 @@ void BunykRenderer<Real>::render(const View& view, const Integrator& integrator,
   peakTotalBytes_ = std::max(peakTotalBytes_, memory().currentBytes());
 
   const BunykWalker<Real> walker(*mesh_, *topology_, fr, integrator, view.imageWidth, nearestOnly_);
-  std::vector<FrameStats> perThread(static_cast<std::size_t>(threads()));
+  PerThread<FrameStats> perThread(threads());
   stats.threads = parallelFor(view.imageHeight, share(), threads(), [&](int j, int t) {
     FrameStats& s = perThread[std::size_t(t)];
     for (int i = 0; i < view.imageWidth; ++i) image.set(i, j, walker.trace(i, j, s));
   });
-  for (const auto& s : perThread) stats.add(s);
+  for (std::size_t t = 0; t < perThread.size(); ++t) stats.add(perThread[t]);
   stats.extra["boundaryFaces"] = double(topology_->boundaryFaces);
   stats.extra["faces"] = double(topology_->faces.size());
   stats.nanPixels = image.nanPixels();

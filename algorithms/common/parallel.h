@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -50,6 +51,24 @@ class TileGrid {
 
  private:
   int width_, height_, tileWidth_, tileHeight_, columns_, rows_;
+};
+
+// One T per thread, each on cache lines of its own: the counters a thread bumps at every
+// cell step must not share a line with another thread's (that false sharing cost VF-Ray a
+// third more CPU time on two threads). 128 B: adjacent-line prefetchers pair 64 B lines.
+template <class T>
+class PerThread {
+ public:
+  explicit PerThread(int threads) : slots_(std::size_t(std::max(1, threads))) {}
+  T& operator[](std::size_t t) { return slots_[t].value; }
+  const T& operator[](std::size_t t) const { return slots_[t].value; }
+  std::size_t size() const { return slots_.size(); }
+
+ private:
+  struct alignas(128) Slot {
+    T value{};
+  };
+  std::vector<Slot> slots_;
 };
 
 // Threads a frame of `pieces` independent pieces runs on: no more than there are pieces.

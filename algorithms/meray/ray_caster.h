@@ -120,7 +120,7 @@ class RayCaster final : public Renderer {
     const std::uint32_t* offsets = frame_->lists.offsets.data();
     const PixelEntry* entries = frame_->lists.entries.data();
     const std::uint64_t stepLimit = 2 * std::uint64_t(mesh.cellCount()) + 64;
-    std::vector<FrameStats> perThread(std::size_t(threadCount), FrameStats{});
+    PerThread<FrameStats> perThread(threadCount);
     stats.threads = parallelTiles(grid, share(), threadCount, [&](const PixelRange& tile, int t) {
       FrameStats& ts = perThread[std::size_t(t)];
       FaceStore& store = *stores_[shared ? 0 : std::size_t(t)];
@@ -137,7 +137,7 @@ class RayCaster final : public Renderer {
           image.set(i, j, px);
         }
     });
-    for (const FrameStats& ts : perThread) stats.add(ts);
+    for (std::size_t t = 0; t < perThread.size(); ++t) stats.add(perThread[t]);
     std::uint64_t storePeakBytes = 0;
     for (int t = 0; t < storeCount; ++t) {
       stores_[std::size_t(t)]->endFrame(stats);

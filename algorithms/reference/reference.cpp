@@ -158,11 +158,11 @@ Rgba ReferenceRenderer::tracePixel(const Integrator& integ, int i, int j, FrameS
 
 void ReferenceRenderer::render(const View& view, const Integrator& integ, Image& image, FrameStats& stats) {
   beginFrame(view);
-  std::vector<FrameStats> perThread(static_cast<std::size_t>(threads()));
+  PerThread<FrameStats> perThread(threads());
   stats.threads = parallelFor(height_, share(), threads(), [&](int j, int t) {
     for (int i = 0; i < width_; ++i) image.set(i, j, tracePixel(integ, i, j, perThread[std::size_t(t)]));
   });
-  for (const auto& s : perThread) stats.add(s);
+  for (std::size_t t = 0; t < perThread.size(); ++t) stats.add(perThread[t]);
   stats.nanPixels = image.nanPixels();
 }
 

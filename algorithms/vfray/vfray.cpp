@@ -27,7 +27,7 @@
 //                     they are sorted at the end of the frame
 //   statistics (counted apart, not the algorithm's memory)
 //     creationCounts  per face slot: times the face was       2 B per face slot (8 B/tet);
-//                     created this frame                      only for the paper's histogram
+//                     created this frame (one per thread)     only for the paper's histogram
 //   per visible face
 //     computedFaces   face planes (depth, scalar) + the cell  56 B [32 B] per face created,
 //                     across + owning slot; cleared (size 0)  capacity = the largest set
@@ -132,11 +132,16 @@ class VfRay final : public Renderer {
     UseSet useSet;
     TrackedVector<std::uint32_t> faceSlots, boundaryFaces, neighbours;
   };
-  // What each render thread owns: its computedFaces and its store of deferred pieces.
+  // What each render thread owns: its computedFaces, its store of deferred pieces, and its
+  // creation counts (statistics; private so that counting needs no atomic or shared line).
   struct Lane {
-    explicit Lane(CountingResource& m) : pixelPieces(m.named("pixelPieces")), computedFaces(m.named("computedFaces")) {}
+    explicit Lane(CountingResource& m)
+        : pixelPieces(m.named("pixelPieces")),
+          computedFaces(m.named("computedFaces")),
+          creationCounts(m.statistics("creationCounts")) {}
     TrackedVector<StoredPiece<Real>> pixelPieces;
     TrackedVector<ComputedFace<Real>> computedFaces;
+    TrackedVector<std::uint16_t> creationCounts;
     std::uint64_t bytes() const { return pixelPieces.bytes() + computedFaces.bytes(); }
     // Bytes held at the lane's worst moment beyond what it holds now (growth transients).
     std::uint64_t transientBytes() const {
@@ -147,14 +152,12 @@ class VfRay final : public Renderer {
     explicit Frame(CountingResource& m)
         : memory(m),
           viewVertices(m.named("viewVertices")),
-          visibleFaces(m.named("visibleFaces")),
-          creationCounts(m.statistics("creationCounts")) {
+          visibleFaces(m.named("visibleFaces")) {
       lanes.push_back(std::make_unique<Lane>(m));
     }
     CountingResource& memory;
     TrackedVector<ViewPoint<Real>> viewVertices;
     TrackedVector<VisibleFace<Real>> visibleFaces;
-    TrackedVector<std::uint16_t> creationCounts;
     std::vector<std::unique_ptr<Lane>> lanes;  // one per thread that ran
   };
 
@@ -170,7 +173,7 @@ class VfRay final : public Renderer {
   };
   // Largest side of the screen tiles handed to threads (TileGrid::forThreads): every tile
   // scans the whole visible face list, so tiles must not be tiny.
-  static constexpr int kTileSize = 64;
+  static constexpr int kTileSize = 256;
 
   void collectVisibleFaces();
   template <class Filter, class Consume>
@@ -362,7 +365,7 @@ void VfRay<Real>::castTile(const PixelRange& tile, const Integrator& integrator,
   Persistent& ps = *persistent_;
   Frame& fr = *frame_;
   Walker<Real> walker(*mesh_, fr.viewVertices.v.data(), ps.useSet, useNeighbours_ ? ps.neighbours.v.data() : nullptr,
-                      ps.faceSlots.v.data(), lane.computedFaces, fr.creationCounts.v.data(), integrator, counters);
+                      ps.faceSlots.v.data(), lane.computedFaces, lane.creationCounts.v.data(), integrator, counters);
   PassCounters pass;
   auto all = [](int, int) { return true; };
   auto compose = [&](int i, int j, const Piece<Real>& piece) { composite(image, i, j, piece, pass); };
@@ -384,17 +387,19 @@ void VfRay<Real>::render(const View& view, const Integrator& integrator, Image& 
   // Allocate the per-frame structures (kept between frames of the same size).
   fr.viewVertices.assignExact(mesh.points.size(), {});
   projectVertices<Real>(camera, mesh, fr.viewVertices.v);
-  fr.creationCounts.assignExact(slots, 0);
   const TileGrid grid = TileGrid::forThreads(width_, height_, cutThreads(), kTileSize);
   const int threadCount = threadsFor(share().count(grid.count()), threads());
   while (int(fr.lanes.size()) < threadCount) fr.lanes.push_back(std::make_unique<Lane>(fr.memory));
-  for (int t = 0; t < threadCount; ++t)
-    if (fr.lanes[std::size_t(t)]->computedFaces.v.capacity() == 0) fr.lanes[std::size_t(t)]->computedFaces.grow(256);
+  for (int t = 0; t < threadCount; ++t) {
+    Lane& lane = *fr.lanes[std::size_t(t)];
+    lane.creationCounts.assignExact(slots, 0);
+    if (lane.computedFaces.v.capacity() == 0) lane.computedFaces.grow(256);
+  }
   collectVisibleFaces();
   notePeakTotal();
 
-  std::vector<WalkCounters> laneCounters(std::size_t(threadCount), WalkCounters{});
-  std::vector<PassCounters> lanePasses(std::size_t(threadCount), PassCounters{});
+  PerThread<WalkCounters> laneCounters(threadCount);
+  PerThread<PassCounters> lanePasses(threadCount);
   const bool alone = threadCount == 1;
   stats.threads = parallelTiles(grid, share(), threadCount, [&](const PixelRange& tile, int t) {
     const std::size_t k = std::size_t(t);
@@ -421,7 +426,14 @@ void VfRay<Real>::render(const View& view, const Integrator& integrator, Image& 
   stats.facesCreated += counters.facesCreated;
   stats.degenerateEvents += counters.degenerateEvents;
   stats.unresolvedPixels += counters.lostWalks;
-  for (const std::uint16_t n : fr.creationCounts.v)
+  // The histogram counts creations per face over the frame: the lanes' counts summed.
+  auto& counts = fr.lanes[0]->creationCounts.v;
+  for (int t = 1; t < threadCount; ++t) {
+    const auto& more = fr.lanes[std::size_t(t)]->creationCounts.v;
+    for (std::size_t k = 0; k < counts.size(); ++k)
+      counts[k] = std::uint16_t(std::min<std::uint32_t>(0xffff, std::uint32_t(counts[k]) + more[k]));
+  }
+  for (const std::uint16_t n : counts)
     if (n) stats.addHistogram(n);
   const double visible = double(fr.visibleFaces.v.size());
   stats.extra["visibleFaces"] += visible;
@@ -470,13 +482,13 @@ MemoryReport VfRay<Real>::memory() const {
     std::swap(mine.entries, r.entries);
     add("pixelPieces", Lifetime::PerFrame, lane->pixelPieces);
     add("computedFaces", Lifetime::PerVisibleFace, lane->computedFaces);
+    add("creationCounts", Lifetime::PerFrame, lane->creationCounts);
+    r.entries.back().account = Account::Statistics;
     std::swap(mine.entries, r.entries);
     mergeMemoryEntries(r.entries, mine.entries);
+    r.statisticsPeakBytes += std::max(lane->creationCounts.peakBytes, lane->creationCounts.bytes());
   }
-  add("creationCounts", Lifetime::PerFrame, fr.creationCounts);
-  r.entries.back().account = Account::Statistics;
   r.peakTotalBytes = std::max(peakTotalBytes_, heldBytes());
-  r.statisticsPeakBytes = std::max(fr.creationCounts.peakBytes, fr.creationCounts.bytes());
   return r;
 }
 

@@ -165,8 +165,7 @@ class Walker {
     faces_.v.push_back(f);
     std::atomic_ref(slots_[key]).store(at, std::memory_order_relaxed);
     ++counters_.facesCreated;
-    std::atomic_ref count(creations_[key]);
-    if (count.load(std::memory_order_relaxed) != 0xffff) count.fetch_add(1, std::memory_order_relaxed);
+    if (creations_[key] != 0xffff) ++creations_[key];  // the thread's own counts
     return at;
   }
 

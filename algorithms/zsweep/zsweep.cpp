@@ -204,8 +204,8 @@ void ZSweepRenderer::render(const View& view, const Integrator& integrator, Imag
   // Every band's lists are sized for a full band (the last may be shorter), so a thread's
   // lists are allocated once per frame size.
   const std::size_t tilePixels = std::size_t(grid.tileWidth()) * std::size_t(grid.tileHeight());
-  std::vector<SweepCounters> counters(std::size_t(threadCount), SweepCounters{});
-  std::vector<FrameStats> perThread(std::size_t(threadCount), FrameStats{});
+  PerThread<SweepCounters> counters(threadCount);
+  PerThread<FrameStats> perThread(threadCount);
   stats.threads = parallelTiles(grid, share(), threadCount, [&](const PixelRange& tile, int t) {
     const std::size_t k = std::size_t(t);
     sweepTile(tile, tilePixels, alone, integrator, *fr.pixels[k], image, counters[k], perThread[k]);
