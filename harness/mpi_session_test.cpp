@@ -31,9 +31,14 @@ std::string readFile(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// mpirun refuses root unless told; CI runs as root.
+// mpirun refuses root unless told; CI runs as root. In the sanitizer build the ranks do not
+// check for leaks: Open MPI keeps allocations past MPI_Finalize, and umvr's own are checked by
+// every other test.
 std::string mpirun(int ranks) {
   std::string env = geteuid() == 0 ? "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " : "";
+#ifdef UMVR_SANITIZED
+  env += "ASAN_OPTIONS=detect_leaks=0 ";
+#endif
   return env + "'" UMVR_MPIEXEC "' -np " + std::to_string(ranks) + " --oversubscribe ";
 }
 

@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """Speedup against threads (solid) and against MPI ranks of one thread (dashed), one panel per
-dataset, one line per algorithm, from results/scaling/raw/ (written by `make scaling`). The
+dataset, one line per algorithm, from results/scaling/raw/ (written by `make scaling`; the
+median over the cycles of each configuration). The
 dotted diagonal is perfect scaling. Output: plots/out/scaling.png/.svg.
 """
 import json
+import statistics
 import sys
 from collections import defaultdict
 from pathlib import Path
@@ -15,14 +17,16 @@ from plot_common import COLOURS, DISPLAY, algo_key, fail, legend_outside, parse_
 def main():
     args = parse_args(__doc__)
     raw = Path(args.results) / "scaling" / "raw"
-    runs = defaultdict(dict)  # (dataset, algorithm) -> {(threads, ranks): seconds}
-    for p in sorted(raw.glob("*/*/t*-r*.json")):
+    cycles = defaultdict(lambda: defaultdict(list))  # (dataset, algorithm) -> {(threads, ranks): [seconds]}
+    for p in sorted(raw.glob("*/*/t*-r*-c*.json")):
         try:
             j = json.loads(p.read_text())
-            t, r = p.stem[1:].split("-r")
-            runs[(p.parts[-3], p.parts[-2])][(int(t), int(r))] = j["renderSeconds"]["median"]
+            t, rest = p.stem[1:].split("-r")
+            r = rest.split("-c")[0]
+            cycles[(p.parts[-3], p.parts[-2])][(int(t), int(r))].append(j["renderSeconds"]["median"])
         except (ValueError, KeyError, json.JSONDecodeError) as e:
             fail(f"{p}: malformed scaling result ({e})")
+    runs = {key: {cfg: statistics.median(v) for cfg, v in pts.items()} for key, pts in cycles.items()}
     if not runs:
         fail(f"missing input: no results under {raw} (run `make scaling`)")
     plt = pyplot()

@@ -1,13 +1,16 @@
 #!/usr/bin/python3
 """results/scaling.md: render time and speedup against threads (1, 2, ... up to the cores
 present) and against MPI ranks (1 thread each), per algorithm, on the Blunt Fin and SPX at
-1024^2, with the machine named. Each measurement is one `umvr run` (under `mpirun -np R` for
-R ranks) kept as JSON in results/scaling/raw/<dataset>/<algorithm>/t<T>-r<R>.json; a rerun
-skips what is there (delete a file, or pass --force, to measure it again). Run by
+1024^2, with the machine named. Each measurement is one `umvr run` of one frame (under
+`mpirun -np R` for R ranks) kept as JSON in
+results/scaling/raw/<dataset>/<algorithm>/t<T>-r<R>-c<K>.json. The configurations of one
+algorithm are run in turn, --repeat cycles of them, so that a machine whose speed drifts (a
+shared VM host) slows them alike; a rerun skips what is there (--force measures again). Run by
 `make scaling` (mk/perf.mk); `make scaling THREADS="1 2 4 8" RANKS="1 2 4"` extends the
 table on a bigger machine (a different machine writes under its own host name).
 
-Speedup is the median render wall time of 1 thread and 1 rank over that of the run. Memory
+Speedup is the median render wall time (over the cycles) of 1 thread and 1 rank over that of
+the configuration. Memory
 per extra thread is (peak heap at T threads - peak heap at 1 thread) / (T - 1): the
 per-thread structures of each algorithm (README.md of each says which)."""
 import argparse
@@ -34,12 +37,14 @@ def mpirun_prefix(mpirun, ranks):
     env = {}
     if os.geteuid() == 0:  # Open MPI refuses root unless told
         env = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1"}
-    return [mpirun, "-np", str(ranks), "--oversubscribe", "--bind-to", "none"], env
+    # Idle ranks yield the core instead of polling: on a machine with as many cores as ranks, a
+    # polling rank would take time from the one still rendering.
+    return [mpirun, "-np", str(ranks), "--oversubscribe", "--bind-to", "none", "--mca", "mpi_yield_when_idle", "1"], env
 
 
 def measure(a, dataset, algorithm, threads, ranks, out):
     scene = ["--mesh", dataset, "--dataset", dataset, "--size", f"{a.size}x{a.size}", "--integrator", a.integrator]
-    cmd = [a.umvr, "run", "--algorithm", algorithm, *scene, "--threads", str(threads), "--repeat", str(a.repeat)]
+    cmd = [a.umvr, "run", "--algorithm", algorithm, *scene, "--threads", str(threads), "--repeat", "1"]
     env = dict(os.environ)
     if ranks > 1:
         prefix, extra = mpirun_prefix(a.mpirun, ranks)
@@ -55,9 +60,18 @@ def measure(a, dataset, algorithm, threads, ranks, out):
     j["ranksRequested"] = ranks
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp_out = out.with_suffix(".tmp")
-    tmp_out.write_text(json.dumps(j, indent=2) + "\n")
+    tmp_out.write_text(repo_relative(json.dumps(j, indent=2)) + "\n")
     tmp_out.replace(out)
     return j
+
+
+SOURCE_DIR = Path(__file__).resolve().parents[2]
+
+
+def repo_relative(text):
+    """Paths inside the source tree (a dataset resolved by name) written relative to it: the
+    results are committed, and a user's clone lives elsewhere."""
+    return text.replace(str(SOURCE_DIR) + "/", "")
 
 
 def fmt_s(x):
@@ -89,20 +103,27 @@ def main():
     host = socket.gethostname() or "host"
     raw = Path(a.results) / "raw"
     configs = [(t, 1) for t in a.threads] + [(1, r) for r in a.ranks if r > 1]
-    if not a.report_only:
-        todo = [(d, al, t, r) for d in a.datasets for al in a.algorithms for t, r in configs
-                if a.force or not (raw / d / al / f"t{t}-r{r}.json").exists()]
-        for k, (d, al, t, r) in enumerate(todo, 1):
-            print(f"scaling [{k}/{len(todo)}]: {al} on {d} at {a.size}^2, {t} thread(s) x {r} rank(s)", flush=True)
-            measure(a, d, al, t, r, raw / d / al / f"t{t}-r{r}.json")
+    def path(d, al, t, r, c):
+        return raw / d / al / f"t{t}-r{r}-c{c}.json"
 
+    if not a.report_only:
+        todo = [(d, al, t, r, c) for d in a.datasets for al in a.algorithms for c in range(1, a.repeat + 1)
+                for t, r in configs if a.force or not path(d, al, t, r, c).exists()]
+        for k, (d, al, t, r, c) in enumerate(todo, 1):
+            print(f"scaling [{k}/{len(todo)}]: {al} on {d} at {a.size}^2, {t} thread(s) x {r} rank(s), cycle {c}",
+                  flush=True)
+            measure(a, d, al, t, r, path(d, al, t, r, c))
+
+    # One summary per configuration: the median over its cycles (the JSON of that cycle kept).
     runs, context = {}, None
     for d in a.datasets:
         for al in a.algorithms:
             for t, r in configs:
-                p = raw / d / al / f"t{t}-r{r}.json"
-                if p.exists():
-                    j = json.loads(p.read_text())
+                cycles = [json.loads(p.read_text()) for c in range(1, a.repeat + 1) if (p := path(d, al, t, r, c)).exists()]
+                if cycles:
+                    cycles.sort(key=lambda j: j["renderSeconds"]["median"])
+                    j = dict(cycles[len(cycles) // 2])
+                    j["cycleSeconds"] = [x["renderSeconds"]["median"] for x in cycles]
                     runs[(d, al, t, r)] = j
                     context = context or j.get("context")
     if not runs:
@@ -116,7 +137,8 @@ def main():
              f"Written by `make scaling` (harness/scaling/scaling_report.py) from `{raw}/`. "
              f"Machine: {ctx.get('cpu', platform.processor() or 'unknown')}, {os.cpu_count()} logical cores "
              f"(host `{ctx.get('host', host)}`); git {ctx.get('gitSha', '?')}, build {ctx.get('build', '?')}. "
-             f"{a.size}^2, {a.integrator}, default views, median of {a.repeat} frames (wall time of the render; "
+             f"{a.size}^2, {a.integrator}, default views, median of {a.repeat} cycles of one frame each, the "
+             "configurations of an algorithm run in turn (wall time of the render; "
              "with ranks, from their common start until rank 0 holds the assembled image). "
              "Each cell: seconds (speedup over 1 thread, 1 rank). The paper's tables use one thread and one rank."
              + load_note,
