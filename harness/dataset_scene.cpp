@@ -29,6 +29,15 @@ std::string vecText(const nlohmann::json& v) {
 
 }  // namespace
 
+std::string relativeToCurrentDirectory(const std::string& path) {
+  std::error_code ec;
+  const fs::path here = fs::current_path(ec);
+  if (ec || !fs::path(path).is_absolute()) return path;
+  const fs::path rel = fs::path(path).lexically_relative(here);
+  if (rel.empty() || *rel.begin() == "..") return path;
+  return rel.string();
+}
+
 void resolveDatasetName(SceneArgs& a, const std::string& manifestArg) {
   // A file, a path or a built-in mesh is never a dataset name.
   std::error_code ec;
@@ -63,10 +72,11 @@ void resolveDatasetName(SceneArgs& a, const std::string& manifestArg) {
   const nlohmann::json index = nlohmann::json::parse(indexFile, nullptr, false);
   if (!index.is_object() || !index.contains(recipe->name))
     throw InputError("--mesh " + a.mesh + ": " + (dataDir / "index.json").string() + " does not list it after the build");
-  a.mesh = (dataDir / index[recipe->name].at("file").get<std::string>()).string();
+  a.mesh = relativeToCurrentDirectory((dataDir / index[recipe->name].at("file").get<std::string>()).string());
 
   const nlohmann::json& e = recipe->entry;
-  if (a.tf.empty() && e.contains("tf") && e["tf"].is_string()) a.tf = (manifestDir / e["tf"].get<std::string>()).string();
+  if (a.tf.empty() && e.contains("tf") && e["tf"].is_string())
+    a.tf = relativeToCurrentDirectory((manifestDir / e["tf"].get<std::string>()).string());
   if (a.dir.empty() && a.up.empty() && e.contains("view")) {
     const nlohmann::json& v = e["view"];
     if (v.contains("dir")) a.dir = vecText(v["dir"]);

@@ -15,4 +15,8 @@ namespace umvr {
 // neither a file nor a dataset. `manifestPath` empty: <source dir>/datasets/manifest.json.
 void resolveDatasetName(SceneArgs& args, const std::string& manifestPath = "");
 
+// `path` relative to the current directory when it lies under it, else unchanged: a resolved
+// dataset is recorded in results (which are committed) as the user would type it.
+std::string relativeToCurrentDirectory(const std::string& path);
+
 }  // namespace umvr

@@ -109,6 +109,15 @@ TEST_F(DatasetName, ARealBuildIsUsedWhenItsRawFilesAreOutOfReach) {
   EXPECT_THROW(resolveDatasetName(a, manifest()), InputError);
 }
 
+TEST(RelativeToCurrentDirectory, OnlyPathsUnderItBecomeRelative) {
+  const std::filesystem::path here = std::filesystem::current_path();
+  EXPECT_EQ(relativeToCurrentDirectory((here / "datasets" / "data" / "blunt.vtk").string()),
+            (std::filesystem::path("datasets") / "data" / "blunt.vtk").string());
+  EXPECT_EQ(relativeToCurrentDirectory((here.parent_path() / "elsewhere.vtk").string()),
+            (here.parent_path() / "elsewhere.vtk").string());
+  EXPECT_EQ(relativeToCurrentDirectory("relative/x.vtk"), "relative/x.vtk");
+}
+
 TEST_F(DatasetName, UnknownNameListsTheDatasets) {
   SceneArgs a;
   a.mesh = "blunty";

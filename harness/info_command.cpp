@@ -6,6 +6,7 @@
 #include "../algorithms/common/mesh_info.h"
 #include "../datasets/validate.h"
 #include "commands.h"
+#include "dataset_scene.h"
 #include "json_report.h"
 #include "scene.h"
 
@@ -21,7 +22,7 @@ void addInfoCommand(CLI::App& root, CommandList& commands) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* app = root.add_subcommand("info", "Counts of a mesh: vertices, cells, faces, boundary faces");
-  app->add_option("mesh", args->scene.mesh, "Mesh file or builtin:NAME");
+  app->add_option("mesh", args->scene.mesh, "Mesh file, dataset name (blunt, spx, ...) or builtin:NAME");
   addMeshOptions(*app, args->scene);
   app->get_option("--mesh")->required(false);
   app->add_flag("--json", args->json, "Print JSON");
@@ -30,6 +31,7 @@ void addInfoCommand(CLI::App& root, CommandList& commands) {
                 "boundary); exit 1 when invalid");
   commands.emplace_back(app, [args]() {
     if (args->scene.mesh.empty()) throw InputError("info: give a mesh (umvr info MESH)");
+    resolveDatasetName(args->scene);  // `umvr info blunt`, as render and run take it
     const Mesh mesh = loadSceneMesh(args->scene);
     const MeshInfo i = computeMeshInfo(mesh);
     std::optional<ValidationReport> check;

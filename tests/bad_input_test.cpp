@@ -221,6 +221,15 @@ TEST_F(Cli, BareUmvrPrintsItsHelpAndFails) {
   EXPECT_NE(r.err.find("no command given"), std::string::npos) << r.err;
 }
 
+// `umvr info` takes a dataset name as render and run do: an unknown one is refused with the
+// list of datasets (it used to be read as a file name).
+TEST_F(Cli, InfoTakesADatasetName) {
+  const CliRun r = runUmvr({"info", "nosuchdataset"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("no dataset of that name"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("blunt"), std::string::npos) << r.err;
+}
+
 TEST_F(Cli, FullDiskLeavesNoImageAndSaysWhy) {
   const fs::path dir = fs::path(out_).parent_path();
   for (const char* ext : {".png", ".exr", ".pfm"}) {
