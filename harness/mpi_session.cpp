@@ -1,6 +1,7 @@
 #include "mpi_session.h"
 
 #include <cstdlib>
+#include <type_traits>
 
 #include "../algorithms/common/error.h"
 #include "../algorithms/common/module_loader.h"
