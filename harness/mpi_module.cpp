@@ -8,22 +8,65 @@
 #include <cstdio>
 #include <vector>
 
+namespace {
+
+// The frame's piece counter (mpi_session.h: PieceQueue), one int on rank 0 that every rank
+// increments with an atomic fetch-and-add. MPI_Win_allocate lets ranks on one node share
+// the memory itself (Open MPI's osc/sm), so a claim costs no message there.
+MPI_Win pieceWindow = MPI_WIN_NULL;
+int* pieceCounter = nullptr;
+
+}  // namespace
+
 extern "C" {
 
-// Initialise MPI; 0 on success, else a message in `error`.
-int umvr_mpi_init(int* rank, int* size, char* error, int errorBytes) {
+// Initialise MPI; 0 on success, else a message in `error`. *queue is 1 when the ranks can
+// claim pieces from one another (MPI serves calls from the renderers' threads), else 0.
+int umvr_mpi_init(int* rank, int* size, int* queue, char* error, int errorBytes) {
   // Open MPI's components are plugins that need libmpi's symbols global, which a module
   // opened RTLD_LOCAL does not give them: promote libmpi before MPI_Init.
   Dl_info info{};
   if (dladdr(reinterpret_cast<void*>(&MPI_Init), &info) && info.dli_fname)
     dlopen(info.dli_fname, RTLD_NOW | RTLD_GLOBAL | RTLD_NOLOAD);
-  if (MPI_Init(nullptr, nullptr) != MPI_SUCCESS) {
-    std::snprintf(error, std::size_t(errorBytes), "MPI_Init failed");
+  // Claims come from the renderer's worker threads, one at a time (the session locks).
+  int provided = MPI_THREAD_SINGLE;
+  if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided) != MPI_SUCCESS) {
+    std::snprintf(error, std::size_t(errorBytes), "MPI_Init_thread failed");
     return 1;
   }
   MPI_Comm_rank(MPI_COMM_WORLD, rank);
   MPI_Comm_size(MPI_COMM_WORLD, size);
+  *queue = 0;
+  if (provided >= MPI_THREAD_SERIALIZED &&
+      MPI_Win_allocate(*rank == 0 ? MPI_Aint(sizeof(int)) : 0, int(sizeof(int)), MPI_INFO_NULL, MPI_COMM_WORLD,
+                       &pieceCounter, &pieceWindow) == MPI_SUCCESS) {
+    MPI_Win_lock_all(0, pieceWindow);
+    *queue = 1;
+  }
   return 0;
+}
+
+// Collective: the counter back to 0 for a new frame, once every rank is done claiming the
+// last frame's pieces.
+void umvr_mpi_queue_start() {
+  MPI_Barrier(MPI_COMM_WORLD);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0) {
+    const int zero = 0;
+    MPI_Accumulate(&zero, 1, MPI_INT, 0, 0, 1, MPI_INT, MPI_REPLACE, pieceWindow);
+    MPI_Win_flush(0, pieceWindow);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+}
+
+// The counter's value before this rank's increment.
+int umvr_mpi_queue_next() {
+  const int one = 1;
+  int claimed = 0;
+  MPI_Fetch_and_op(&one, &claimed, MPI_INT, 0, 0, MPI_SUM, pieceWindow);
+  MPI_Win_flush(0, pieceWindow);
+  return claimed;
 }
 
 void umvr_mpi_barrier() { MPI_Barrier(MPI_COMM_WORLD); }
@@ -68,6 +111,12 @@ double umvr_mpi_max(double value) {
   return out;
 }
 
-void umvr_mpi_finalize() { MPI_Finalize(); }
+void umvr_mpi_finalize() {
+  if (pieceWindow != MPI_WIN_NULL) {
+    MPI_Win_unlock_all(pieceWindow);
+    MPI_Win_free(&pieceWindow);
+  }
+  MPI_Finalize();
+}
 
 }  // extern "C"

@@ -9,7 +9,9 @@
 namespace umvr {
 
 struct MpiSession::Api {
-  int (*init)(int*, int*, char*, int);
+  int (*init)(int*, int*, int*, char*, int);
+  void (*queueStart)();
+  int (*queueNext)();
   void (*barrier)();
   void (*sumToRoot)(float*, std::uint64_t);
   void (*gatherText)(const char*, std::uint64_t, void (*)(void*, int, const char*, std::uint64_t), void*);
@@ -31,18 +33,32 @@ std::unique_ptr<MpiSession> MpiSession::fromEnvironment() {
     f = reinterpret_cast<std::remove_reference_t<decltype(f)>>(moduleSymbol("umvr_mpi", symbol, purpose));
   };
   load(api->init, "umvr_mpi_init");
+  load(api->queueStart, "umvr_mpi_queue_start");
+  load(api->queueNext, "umvr_mpi_queue_next");
   load(api->barrier, "umvr_mpi_barrier");
   load(api->sumToRoot, "umvr_mpi_sum_to_root");
   load(api->gatherText, "umvr_mpi_gather_text");
   load(api->max, "umvr_mpi_max");
   load(api->finalize, "umvr_mpi_finalize");
-  int rank = 0, size = 1;
+  int rank = 0, size = 1, queue = 0;
   char error[256] = {};
-  if (api->init(&rank, &size, error, int(sizeof error)) != 0) throw InputError(purpose + ": " + error);
-  return std::unique_ptr<MpiSession>(new MpiSession(std::move(api), rank, size));
+  if (api->init(&rank, &size, &queue, error, int(sizeof error)) != 0) throw InputError(purpose + ": " + error);
+  return std::unique_ptr<MpiSession>(new MpiSession(std::move(api), rank, size, queue != 0));
 }
 
-MpiSession::MpiSession(std::unique_ptr<Api> api, int rank, int size) : api_(std::move(api)), rank_(rank), size_(size) {}
+MpiSession::MpiSession(std::unique_ptr<Api> api, int rank, int size, bool queue)
+    : api_(std::move(api)), rank_(rank), size_(size), queue_(queue) {}
+
+void MpiSession::start(int pieces) {
+  pieces_ = pieces;
+  api_->queueStart();
+}
+
+int MpiSession::next() {
+  const std::lock_guard<std::mutex> lock(claim_);
+  const int k = api_->queueNext();
+  return k < pieces_ ? k : -1;
+}
 
 MpiSession::~MpiSession() { api_->finalize(); }
 

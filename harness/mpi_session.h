@@ -5,6 +5,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -13,19 +14,24 @@
 
 namespace umvr {
 
-class MpiSession {
+class MpiSession : public PieceQueue {
  public:
   // A session when this process was started by an MPI launcher (its environment says so),
   // else null. Throws InputError when it was, but umvr was built without MPI.
   static std::unique_ptr<MpiSession> fromEnvironment();
-  ~MpiSession();
+  ~MpiSession() override;
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
 
   int rank() const { return rank_; }
   int size() const { return size_; }
   bool root() const { return rank_ == 0; }
-  FrameShare share() const { return {rank_, size_}; }
+  // This rank's share of every frame: the pieces it claims from the ranks' common queue,
+  // or, where MPI cannot serve the renderer's threads, the interleaved static share.
+  FrameShare share() { return {rank_, size_, queue_ ? this : nullptr}; }
+
+  void start(int pieces) override;
+  int next() override;
 
   void barrier() const;
   // Rank 0's image becomes the sum of every rank's (each rank's share of the frame).
@@ -36,9 +42,12 @@ class MpiSession {
 
  private:
   struct Api;
-  MpiSession(std::unique_ptr<Api> api, int rank, int size);
+  MpiSession(std::unique_ptr<Api> api, int rank, int size, bool queue);
   std::unique_ptr<Api> api_;
   int rank_ = 0, size_ = 1;
+  bool queue_ = false;
+  std::mutex claim_;
+  int pieces_ = 0;
 };
 
 // Whether the environment says an MPI launcher started this process (Open MPI, PMI, PMIx).

@@ -70,11 +70,12 @@ TEST_P(TwoRanks, GiveTheImageOfOneProcess) {
   EXPECT_FALSE(a.contains("ranks"));
   ASSERT_EQ(b.value("rankCount", 0), 2);
   ASSERT_EQ(b["ranks"].size(), 2u);
+  // The ranks claim tiles from one queue, so either may take them all on an image this small;
+  // together they cast every ray once.
   std::uint64_t rays = 0;
   for (int r = 0; r < 2; ++r) {
     const nlohmann::json& rank = b["ranks"][std::size_t(r)];
     EXPECT_EQ(rank["rank"], r);
-    EXPECT_GT(rank["rays"].get<std::uint64_t>(), 0u) << "rank " << r << " got no work";
     EXPECT_GT(rank["selfPeakRssBytes"].get<std::uint64_t>(), 0u);
     rays += rank["rays"].get<std::uint64_t>();
   }

@@ -1,10 +1,13 @@
 // Threads and processes cut a frame without changing one bit of it (issue 13): every
 // algorithm, on the hard and the irregular scenes (re-entry, zero-volume cells, seams), gives
 // the image of one thread with 3 threads, and the FrameShares of 2 or 3 processes (MPI
-// ranks, with 2 or 1 threads each) hold disjoint pixels that add up to it exactly.
+// ranks, with 2 or 1 threads each, interleaved or claimed from one queue) hold disjoint
+// pixels that add up to it exactly.
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <string>
+#include <thread>
 #include <utility>
 
 #include "common/hard_scenes.h"
@@ -59,30 +62,54 @@ TEST_P(FrameSplit, ThreadsAndSharesGiveTheSameImage) {
       EXPECT_TRUE(sameBits(render(key, scene, integrator, threads, {}, stats), one)) << key << " on " << scene.name << ", " << threads << " threads";
       EXPECT_EQ(stats.threads, threads) << key << " on " << scene.name;
     }
-    for (const auto& [parts, threads] : {std::pair{2, 2}, std::pair{3, 1}}) {
-        Image sum(scene.view.imageWidth, scene.view.imageHeight);
-        std::uint64_t rays = 0;
-        std::size_t overlaps = 0, partsWithPixels = 0;
-        for (int part = 0; part < parts; ++part) {
-          FrameStats stats;
-          const Image mine = render(key, scene, integrator, threads, {part, parts}, stats);
-          rays += stats.rays;
-          bool any = false;
-          for (int j = 0; j < mine.height(); ++j)
-            for (int i = 0; i < mine.width(); ++i) {
-              const float* p = mine.pixel(i, j);
-              if (p[0] == 0 && p[1] == 0 && p[2] == 0 && p[3] == 0) continue;
-              any = true;
-              float* s = sum.pixel(i, j);
-              if (s[0] != 0 || s[1] != 0 || s[2] != 0 || s[3] != 0) ++overlaps;
-              for (int c = 0; c < 4; ++c) s[c] += p[c];
-            }
-          partsWithPixels += any;
-        }
-        EXPECT_EQ(overlaps, 0u) << key << " on " << scene.name << ": two shares wrote one pixel";
-        EXPECT_GE(partsWithPixels, 2u) << key << " on " << scene.name << ": the work was not shared";
-        EXPECT_TRUE(sameBits(sum, one)) << key << " on " << scene.name << ", " << parts << " parts x " << threads << " threads";
-        EXPECT_EQ(rays, oneStats.rays) << key << " on " << scene.name << ", " << parts << " parts";
+    // Static interleaved shares, and shares claimed from one queue by processes rendering
+    // at once (as MPI ranks do).
+    struct Split {
+      int parts, threads;
+      bool queued;
+    };
+    for (const Split split : {Split{2, 2, false}, Split{3, 1, false}, Split{2, 2, true}}) {
+      const std::string what = key + " on " + scene.name + ", " + std::to_string(split.parts) + " parts x " +
+                               std::to_string(split.threads) + " threads" + (split.queued ? ", queued" : "");
+      LocalPieceQueue queue(split.parts);
+      std::vector<Image> images(std::size_t(split.parts));
+      std::vector<FrameStats> stats(std::size_t(split.parts));
+      auto renderPart = [&](int part) {
+        const FrameShare share{part, split.parts, split.queued ? &queue : nullptr};
+        images[std::size_t(part)] = render(key, scene, integrator, split.threads, share, stats[std::size_t(part)]);
+      };
+      if (split.queued) {
+        std::vector<std::thread> processes;
+        for (int part = 0; part < split.parts; ++part) processes.emplace_back(renderPart, part);
+        for (std::thread& p : processes) p.join();
+      } else {
+        for (int part = 0; part < split.parts; ++part) renderPart(part);
+      }
+      Image sum(scene.view.imageWidth, scene.view.imageHeight);
+      std::uint64_t rays = 0;
+      std::size_t overlaps = 0, partsWithPixels = 0;
+      for (int part = 0; part < split.parts; ++part) {
+        const Image& mine = images[std::size_t(part)];
+        rays += stats[std::size_t(part)].rays;
+        bool any = false;
+        for (int j = 0; j < mine.height(); ++j)
+          for (int i = 0; i < mine.width(); ++i) {
+            const float* p = mine.pixel(i, j);
+            if (p[0] == 0 && p[1] == 0 && p[2] == 0 && p[3] == 0) continue;
+            any = true;
+            float* s = sum.pixel(i, j);
+            if (s[0] != 0 || s[1] != 0 || s[2] != 0 || s[3] != 0) ++overlaps;
+            for (int c = 0; c < 4; ++c) s[c] += p[c];
+          }
+        partsWithPixels += any;
+      }
+      EXPECT_EQ(overlaps, 0u) << what << ": two shares wrote one pixel";
+      // Claimed pieces go to whoever asks first: one process may take them all.
+      if (!split.queued) {
+        EXPECT_GE(partsWithPixels, 2u) << what << ": the work was not shared";
+      }
+      EXPECT_TRUE(sameBits(sum, one)) << what;
+      EXPECT_EQ(rays, oneStats.rays) << what;
     }
   }
 }

@@ -5,6 +5,8 @@
 // once, for indexing per-thread structures allocated before the frame.
 #pragma once
 #include <algorithm>
+#include <atomic>
+#include <barrier>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -74,15 +76,57 @@ class PerThread {
 // Threads a frame of `pieces` independent pieces runs on: no more than there are pieces.
 inline int threadsFor(int pieces, int threads) { return std::max(1, std::min(threads, pieces)); }
 
+// Pieces of one frame handed out one at a time to the processes rendering it together (MPI
+// ranks): a process whose pieces were cheap takes more, so ranks balance as threads do
+// (a static interleave of 16 tiles left one of two ranks idle for a third of the frame on
+// SPX). next() may be called from several threads at once.
+class PieceQueue {
+ public:
+  virtual ~PieceQueue() = default;
+  // Collective: every process calls it once per frame, with the same n, before next().
+  virtual void start(int pieces) = 0;
+  // An unclaimed piece of [0, pieces), or -1 when every piece is claimed.
+  virtual int next() = 0;
+};
+
+// A PieceQueue for "processes" that are threads of this one: the contract MPI's queue keeps
+// (harness/mpi_module.cpp), testable without launching ranks.
+class LocalPieceQueue : public PieceQueue {
+ public:
+  explicit LocalPieceQueue(int processes) : frameStart_(std::max(1, processes), Reset{this}) {}
+  void start(int pieces) override {
+    pieces_.store(pieces, std::memory_order_relaxed);
+    frameStart_.arrive_and_wait();
+  }
+  int next() override {
+    const int k = next_.fetch_add(1, std::memory_order_relaxed);
+    return k < pieces_.load(std::memory_order_relaxed) ? k : -1;
+  }
+
+ private:
+  // Runs once, when every process has arrived, i.e. is done with the last frame's pieces.
+  struct Reset {
+    LocalPieceQueue* queue;
+    void operator()() noexcept { queue->next_.store(0, std::memory_order_relaxed); }
+  };
+  std::atomic<int> pieces_{0}, next_{0};
+  std::barrier<Reset> frameStart_;
+};
+
 // The part of a frame one process renders when `parts` processes render it together (MPI
-// ranks, sort-first): of a frame cut into n pieces (tiles, bands, rows), the pieces k with
-// k % parts == part. Interleaved, so that every process gets pieces from all over the image
-// and the work balances without measuring it. The others' pixels stay cleared, so the
-// processes' images add up to the whole frame exactly (x + 0 == x).
+// ranks, sort-first). With a queue, the pieces it claims from it; without, of a frame cut
+// into n pieces (tiles, bands, rows), the pieces k with k % parts == part: interleaved, so
+// that every process gets pieces from all over the image. The others' pixels stay cleared,
+// so the processes' images add up to the whole frame exactly (x + 0 == x).
 struct FrameShare {
   int part = 0, parts = 1;
-  // How many of n pieces this part owns, and the piece index of its k-th one.
-  int count(int n) const { return part < n ? (n - part + parts - 1) / parts : 0; }
+  PieceQueue* queue = nullptr;
+  // How many of n pieces this part may render (all of them when they are claimed), and the
+  // piece index of its k-th one when they are interleaved.
+  int count(int n) const {
+    if (queue && parts > 1) return n;
+    return part < n ? (n - part + parts - 1) / parts : 0;
+  }
   int piece(int k) const { return part + k * parts; }
 };
 
@@ -108,7 +152,15 @@ int parallelFor(int n, int threads, F&& f) {
 // f(piece, thread) for every piece of [0, n) that `share` owns; returns the thread count used.
 template <class F>
 int parallelFor(int n, FrameShare share, int threads, F&& f) {
-  return parallelFor(share.count(n), threads, [&](int k, int thread) { f(share.piece(k), thread); });
+  if (!share.queue || share.parts <= 1)
+    return parallelFor(share.count(n), threads, [&](int k, int thread) { f(share.piece(k), thread); });
+  // Claim pieces until none is left, on every thread of this process.
+  share.queue->start(n);
+  const int used = threadsFor(n, threads);
+  parallelFor(used, used, [&](int, int thread) {
+    for (int k = share.queue->next(); k >= 0; k = share.queue->next()) f(k, thread);
+  });
+  return used;
 }
 
 // f(tile, thread) for every tile of `grid` (that `share` owns); returns the thread count used.

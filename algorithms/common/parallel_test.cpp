@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <thread>
 #include <vector>
 
 namespace umvr {
@@ -41,6 +42,36 @@ TEST(ParallelFor, RunsEveryPieceOnceOnDenseThreadIndices) {
     EXPECT_EQ(badThread.load(), 0);
   }
   EXPECT_EQ(parallelFor(2, 8, [](int, int) {}), 2);
+}
+
+// Two processes claiming from one queue: every piece runs once, and a process stuck on its
+// first piece leaves the rest to the other (the balance a static interleave cannot give).
+TEST(ParallelFor, ProcessesSharingAQueueTakeEveryPieceOnceAndBalance) {
+  constexpr int kPieces = 40;
+  LocalPieceQueue queue(2);
+  std::vector<std::atomic<int>> runs(kPieces);
+  std::atomic<int> fastPieces{0}, slowPieces{0};
+  std::atomic<bool> fastDone{false};
+  auto process = [&](int part, int threads) {
+    const FrameShare share{part, 2, &queue};
+    EXPECT_EQ(share.count(kPieces), kPieces);
+    parallelFor(kPieces, share, threads, [&](int k, int) {
+      ++runs[std::size_t(k)];
+      if (part == 1) return void(++fastPieces);
+      ++slowPieces;
+      while (!fastDone.load()) std::this_thread::yield();  // hold this piece until the other is done
+    });
+    if (part == 1) fastDone = true;
+  };
+  for (int frame = 0; frame < 2; ++frame) {  // the queue restarts for every frame
+    for (auto& r : runs) r = 0;
+    fastPieces = slowPieces = 0, fastDone = false;
+    std::thread slow(process, 0, 1), fast(process, 1, 2);
+    slow.join(), fast.join();
+    for (const auto& r : runs) EXPECT_EQ(r.load(), 1) << "frame " << frame;
+    EXPECT_LE(slowPieces.load(), 1) << "frame " << frame;
+    EXPECT_EQ(fastPieces + slowPieces, kPieces);
+  }
 }
 
 }  // namespace
