@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <map>
+#include <cmath>
 #include <cstring>
 #include <optional>
 #include <cstdio>
@@ -53,6 +55,35 @@ bool matches(const std::string& pattern, const std::string& key) {
   if (pattern.empty()) return true;
   if (pattern.find_first_of("*?[") == std::string::npos) return key.find(pattern) != std::string::npos;
   return fnmatch(pattern.c_str(), key.c_str(), 0) == 0;
+}
+
+// An existing result (null when there is none or it is unreadable).
+json readResult(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) return nullptr;
+  try {
+    return json::parse(f);
+  } catch (const json::exception&) {
+    return nullptr;
+  }
+}
+
+// Why `cell` cannot end in the time limit, by the cells of its algorithm and dataset done
+// before it ("" when nothing says so): a smaller image timed out, or its time scaled to this
+// image exceeds the limit. Such a cell is recorded as skipped with this reason, and a rerun
+// decides again (after a speed-up, or with a longer limit).
+std::string overTimeLimit(const MatrixConfig& c, const MatrixCell& cell, const MatrixEta& eta,
+                          const std::map<std::string, double>& timedOutPixels) {
+  const EtaCell e = etaCellOf(cell);
+  const std::string limit = std::to_string(long(c.timeLimitSeconds)) + " s";
+  if (const auto t = timedOutPixels.find(e.algorithm + "|" + e.group); t != timedOutPixels.end() && t->second < e.pixels) {
+    const long side = std::lround(std::sqrt(t->second));
+    return "a smaller image of this algorithm and dataset (" + std::to_string(side) + "^2 pixels) ran past the time limit of " + limit;
+  }
+  const double seconds = eta.estimateFromSmaller(e);
+  if (seconds > c.timeLimitSeconds)
+    return "estimated " + std::to_string(long(seconds)) + " s (this algorithm and dataset's largest smaller image, scaled by pixels and frames) exceeds the time limit of " + limit;
+  return "";
 }
 
 // The status of an existing result ("" when there is none or it is unreadable).
@@ -201,8 +232,20 @@ int runMatrix(const MatrixArgs& a) {
   // Decide what to run before starting, so that the progress line knows the total.
   std::vector<MatrixCell*> todo;
   std::size_t done = 0, skipped = 0, failedEarlier = 0;
+  MatrixEta eta;  // prices the cells left from the ones done, by size, this run's and earlier ones
+  std::map<std::string, double> timedOutPixels;  // algorithm + group -> the smallest image that timed out
+  auto learn = [&](const MatrixCell& cell, const json& result) {
+    if (!result.is_object() || !result.contains("child")) return;
+    const EtaCell e = etaCellOf(cell);
+    if (result.value("status", "") == "ok") eta.done(e, result["child"].value("wallSeconds", 0.0));
+    if (result["child"].value("timedOut", false)) {
+      double& p = timedOutPixels.try_emplace(e.algorithm + "|" + e.group, e.pixels).first->second;
+      p = std::min(p, e.pixels);
+    }
+  };
   for (auto& cell : cells) {
     const std::string status = existingStatus(cell.resultPath);
+    if (status == "ok" || status == "failed") learn(cell, readResult(cell.resultPath));
     const bool isDone = status == "ok" || (status == "failed" && !a.retryFailed);
     if (status == "failed" && isDone && !a.force && cell.skipReason.empty()) ++failedEarlier;
     if (!cell.skipReason.empty()) {
@@ -231,9 +274,8 @@ int runMatrix(const MatrixArgs& a) {
 
   const bool tty = isatty(STDERR_FILENO);
   const auto t0 = Clock::now();
-  std::size_t finished = 0, failed = 0;
+  std::size_t finished = 0, failed = 0, skippedOverLimit = 0;
   std::map<std::size_t, std::uint64_t> baselines;  // dataset index -> load-only peak RSS
-  MatrixEta eta;  // prices the cells left from the ones done, by size
   std::string stop;  // why the matrix stopped before its end (a full disk)
   // Write a result; when even that fails (the disk is full) stop the matrix.
   auto record = [&](const std::string& path, const json& result) {
@@ -291,6 +333,18 @@ int runMatrix(const MatrixArgs& a) {
       baselines[cell->dataset] = rss;
     }
     if (interruptSignal()) break;
+    if (const std::string why = c.skipOverTimeLimit ? overTimeLimit(c, *cell, eta, timedOutPixels) : "";
+        !why.empty()) {
+      if (!record(cell->resultPath, json({{"status", "skipped"},
+                                          {"reason", why},
+                                          {"cell", cellJson(c, *cell)},
+                                          {"parameters", parametersJson(cell->run)},
+                                          {"context", buildContext()}})))
+        break;
+      report(cell->key + ": skipped: " + why);
+      ++finished, ++skippedOverLimit;
+      continue;
+    }
     progress(cell->key);
     const auto cellStart = Clock::now();
     Outcome o = runMeasured(c, cell->run, cell->resultPath, cellJson(c, *cell), cell->run.counters != "cachegrind");
@@ -311,6 +365,7 @@ int runMatrix(const MatrixArgs& a) {
     if (cell->run.counters == "cachegrind") rss["note"] = "includes valgrind's own memory; not for memory tables";
     if (!record(cell->resultPath, o.result)) break;
     eta.done(etaCellOf(*cell), std::chrono::duration<double>(Clock::now() - cellStart).count());
+    if (o.result.contains("child") && o.result["child"].value("timedOut", false)) learn(*cell, o.result);
     if (o.interrupted) {
       report(cell->key + ": INTERRUPTED (recorded; a rerun runs it again)");
       break;
@@ -323,8 +378,8 @@ int runMatrix(const MatrixArgs& a) {
   }
   if (!todo.empty() && stop.empty() && !interruptSignal()) progress("finished");
   if (tty) std::cerr << "\n";
-  std::cerr << "matrix " << c.name << ": " << finished - failed << " ok, " << failed << " failed, " << skipped
-            << " skipped, " << done << " already done";
+  std::cerr << "matrix " << c.name << ": " << finished - failed - skippedOverLimit << " ok, " << failed << " failed, "
+            << skipped + skippedOverLimit << " skipped, " << done << " already done";
   if (failedEarlier) std::cerr << " (" << failedEarlier << " of them failed earlier; --retry-failed reruns them)";
   std::cerr << "; results under " << (fs::path(a.rawDir) / c.name).string() << "\n";
   const std::size_t notRun = todo.size() - finished;

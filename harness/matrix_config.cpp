@@ -245,8 +245,9 @@ MatrixConfig loadMatrixConfig(const std::string& path, const std::string& manife
   if (!j.is_object()) throw InputError(path + ": expected a JSON object");
   static const std::vector<std::string> known = {"name", "description", "algorithms", "datasets", "sizes",
                                                  "cachegrindSizes", "cachegrindAlgorithms", "options",
-                                                 "integrator", "threads", "repeat", "timeLimitSeconds",
-                                                 "memoryLimitBytes", "selftest"};
+                                                 "integrator", "threads", "repeat", "repeatBySize",
+                                                 "timeLimitSeconds", "skipOverTimeLimit", "memoryLimitBytes",
+                                                 "selftest"};
   for (const auto& [k, v] : j.items())
     if (std::find(known.begin(), known.end(), k) == known.end())
       throw InputError(path + ": unknown key '" + k + "'");
@@ -320,6 +321,26 @@ MatrixConfig loadMatrixConfig(const std::string& path, const std::string& manife
     }
     c.threads = int(integerIn(j, "threads", 1, 256, c.threads, path));
     c.repeat = int(integerIn(j, "repeat", 1, 1000, c.repeat, path));
+    if (j.contains("repeatBySize")) {
+      const json& r = j["repeatBySize"];
+      if (!r.is_object()) throw InputError(path + ": 'repeatBySize' must be an object {\"4096\": 1, ...}");
+      for (const auto& [size, n] : r.items()) {
+        // A key is a size as in 'sizes': "4096" (square) or "640x480".
+        const bool square = !size.empty() && size.size() < 6 && std::all_of(size.begin(), size.end(), ::isdigit);
+        const std::vector<std::string> one =
+            sizeList(json::array({square ? json(std::uint64_t(std::stoul(size))) : json(size)}), path + ": repeatBySize");
+        const std::string where = path + ": repeatBySize." + size;
+        if (std::find(c.sizes.begin(), c.sizes.end(), one[0]) == c.sizes.end())
+          throw InputError(where + ": not one of 'sizes'");
+        if (!n.is_number_integer() || n.get<long long>() < 1 || n.get<long long>() > 1000)
+          throw InputError(where + ": must be a whole number in [1, 1000], got " + n.dump());
+        c.repeatBySize[one[0]] = n.get<int>();
+      }
+    }
+    if (j.contains("skipOverTimeLimit")) {
+      if (!j["skipOverTimeLimit"].is_boolean()) throw InputError(path + ": 'skipOverTimeLimit' must be true or false");
+      c.skipOverTimeLimit = j["skipOverTimeLimit"].get<bool>();
+    }
     if (j.contains("timeLimitSeconds")) {
       const json& t = j["timeLimitSeconds"];
       // A limit of 0 or less would turn the limit off: refuse it, every cell must end.
@@ -367,7 +388,8 @@ std::vector<MatrixCell> expandCells(const MatrixConfig& c, const std::string& ra
     r.dataset = d.name;
     r.options = options;
     r.threads = c.threads;
-    r.repeat = cachegrind ? 1 : c.repeat;
+    const auto bySize = c.repeatBySize.find(size);
+    r.repeat = cachegrind ? 1 : bySize != c.repeatBySize.end() ? bySize->second : c.repeat;
     r.counters = cachegrind ? "cachegrind" : "perf";
     if (c.selftest.is_object()) {
       if (c.selftest.value("crashAtSize", "") == size) r.selftestCrash = true;
@@ -378,17 +400,25 @@ std::vector<MatrixCell> expandCells(const MatrixConfig& c, const std::string& ra
     if (cell.skipReason.empty() && !d.missing.empty()) cell.skipReason = d.missing;
     cells.push_back(std::move(cell));
   };
-  for (std::size_t di = 0; di < c.datasets.size(); ++di) {
-    for (const auto& size : c.sizes)
+  auto addCachegrind = [&](const std::string& size) {
+    for (std::size_t di = 0; di < c.datasets.size(); ++di)
+      for (const auto& algo : c.cachegrindAlgorithms.empty() ? c.algorithms : c.cachegrindAlgorithms)
+        add(di, algo, size, {}, true);
+  };
+  auto hasSize = [](const std::vector<std::string>& sizes, const std::string& s) {
+    return std::find(sizes.begin(), sizes.end(), s) != sizes.end();
+  };
+  for (const auto& size : c.sizes) {
+    for (std::size_t di = 0; di < c.datasets.size(); ++di)
       for (const auto& algo : c.algorithms) {
         std::vector<std::vector<std::string>> sets = {{}};
         if (c.optionSets.contains(algo)) sets = c.optionSets[algo].get<std::vector<std::vector<std::string>>>();
         for (const auto& o : sets) add(di, algo, size, o, false);
       }
-    for (const auto& size : c.cachegrindSizes)
-      for (const auto& algo : c.cachegrindAlgorithms.empty() ? c.algorithms : c.cachegrindAlgorithms)
-        add(di, algo, size, {}, true);
+    if (hasSize(c.cachegrindSizes, size)) addCachegrind(size);
   }
+  for (const auto& size : c.cachegrindSizes)
+    if (!hasSize(c.sizes, size)) addCachegrind(size);
   return cells;
 }
 

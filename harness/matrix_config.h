@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ struct MatrixConfig {
   std::string integrator = "psi1024";
   int threads = 1;
   int repeat = 3;
+  std::map<std::string, int> repeatBySize;    // "WxH" -> repeats there (the big images: fewer)
+  // Skip a cell that an earlier cell of its algorithm and dataset shows cannot end in time: a
+  // smaller image timed out, or its time scaled to this one's pixels exceeds the limit.
+  bool skipOverTimeLimit = false;
   double timeLimitSeconds = 600;
   std::uint64_t memoryLimitBytes = 0;
   nlohmann::json selftest;                    // test hooks: {"crashAtSize": "16x16", ...}
@@ -48,7 +53,8 @@ struct MatrixConfig {
 // datasets/data/<name>.{vtk,off}. Throws InputError naming the file and key.
 MatrixConfig loadMatrixConfig(const std::string& path, const std::string& manifestPath);
 
-// Every cell, in run order (dataset, size, algorithm, options), paths under `rawDir`.
+// Every cell, in run order (size, dataset, algorithm, options; a size's cachegrind cells after
+// it), so that an interrupted matrix has whole rows of the smaller images; paths under `rawDir`.
 std::vector<MatrixCell> expandCells(const MatrixConfig& config, const std::string& rawDir);
 
 // results/raw/<config>/_baseline/<dataset>.json

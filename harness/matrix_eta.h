@@ -1,5 +1,5 @@
 // The matrix's estimate of the time left: each remaining cell is priced from the cells
-// already done, per pixel, preferring the most similar ones (same algorithm and dataset, then
+// already done (in this run or an earlier one), per pixel and frame, preferring the most similar ones (same algorithm and dataset, then
 // same dataset, same algorithm, any), so that a 2048² cell is not priced like a 512² one.
 #pragma once
 #include <string>
@@ -13,6 +13,7 @@ struct EtaCell {
   std::string algorithm;
   std::string group;  // what else changes the cost: dataset and counters mode
   double pixels = 0;
+  double frames = 1;  // the cell's repeats
 };
 
 EtaCell etaCellOf(const MatrixCell& cell);
@@ -22,6 +23,10 @@ class MatrixEta {
   void done(const EtaCell& cell, double seconds);
   // Estimated seconds of one cell; negative while nothing comparable is done.
   double estimateSeconds(const EtaCell& cell) const;
+  // Seconds of `cell` from the largest done cell of its own algorithm and group alone (a
+  // bigger image of the same run), scaled by pixels and frames; negative when there is none.
+  // Linear in pixels: it underestimates what grows faster (ZSweep's lists).
+  double estimateFromSmaller(const EtaCell& cell) const;
   // Sum over `left`; negative when any cell has no estimate.
   double remainingSeconds(const std::vector<EtaCell>& left) const;
 

@@ -29,5 +29,26 @@ TEST(MatrixEta, ScalesWithPixelsAndPrefersTheSameAlgorithmAndDataset) {
   EXPECT_DOUBLE_EQ(eta.remainingSeconds({{"vfray", "blunt", 1024.0 * 1024}, {"zsweep", "blunt", 512.0 * 512}}), 18.0);
 }
 
+// Repeats count as work: a cell of 3 frames costs three of one frame of the same size.
+TEST(MatrixEta, CountsFrames) {
+  MatrixEta eta;
+  eta.done({"vfray", "blunt", 512.0 * 512, 3}, 6.0);
+  EXPECT_DOUBLE_EQ(eta.estimateSeconds({"vfray", "blunt", 1024.0 * 1024, 1}), 8.0);
+}
+
+// The estimate that decides whether a cell can finish in the time limit: only a smaller image
+// of the same algorithm and group, the largest one done.
+TEST(MatrixEta, EstimatesFromTheLargestSmallerCellOfTheSameAlgorithmAndGroup) {
+  MatrixEta eta;
+  EXPECT_LT(eta.estimateFromSmaller({"zsweep", "spx", 1024.0 * 1024}), 0);
+  eta.done({"zsweep", "spx", 512.0 * 512, 3}, 30.0);
+  eta.done({"zsweep", "spx", 1024.0 * 1024, 3}, 180.0);
+  eta.done({"vfray", "spx", 2048.0 * 2048, 3}, 1.0);
+  eta.done({"zsweep", "blunt", 2048.0 * 2048, 3}, 1.0);
+  EXPECT_DOUBLE_EQ(eta.estimateFromSmaller({"zsweep", "spx", 2048.0 * 2048, 1}), 240.0);
+  EXPECT_LT(eta.estimateFromSmaller({"zsweep", "spx", 512.0 * 512}), 0) << "nothing smaller";
+  EXPECT_LT(eta.estimateFromSmaller({"meray", "spx", 2048.0 * 2048}), 0);
+}
+
 }  // namespace
 }  // namespace umvr

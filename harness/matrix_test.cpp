@@ -162,6 +162,51 @@ TEST_F(HarnessTest, CrashAndTimeoutAreRecordedAsFailedAndTheMatrixGoesOn) {
   EXPECT_EQ(readJson(path("raw/fail/reference/cube/8.json"))["status"], "ok");
 }
 
+// A cell of an algorithm and dataset whose smaller image ran past the time limit is not run:
+// it is recorded as skipped with the reason, and the cells of other images before it ran.
+TEST_F(HarnessTest, CellsThatCannotEndInTheTimeLimitAreSkippedWithTheReason) {
+  const std::string config = writeConfig({{"name", "limit"},
+                                          {"algorithms", {"reference"}},
+                                          {"datasets", {{{"name", "cube"}, {"mesh", "builtin:cube-3-tet5"}}}},
+                                          {"sizes", {8, 16, 24}},
+                                          {"repeat", 1},
+                                          {"timeLimitSeconds", 3},
+                                          {"skipOverTimeLimit", true},
+                                          {"selftest", {{"sleepAtSize", "16x16"}}}});
+  const ChildResult r = matrix(config);
+  EXPECT_EQ(r.exitCode, 1) << r.outputTail;
+  EXPECT_NE(r.outputTail.find("1 ok, 1 failed, 1 skipped"), std::string::npos) << r.outputTail;
+  EXPECT_EQ(readJson(path("raw/limit/reference/cube/8.json"))["status"], "ok");
+  EXPECT_TRUE(readJson(path("raw/limit/reference/cube/16.json"))["child"]["timedOut"].get<bool>());
+  const json skipped = readJson(path("raw/limit/reference/cube/24.json"));
+  EXPECT_EQ(skipped["status"], "skipped");
+  EXPECT_NE(skipped["reason"].get<std::string>().find("16^2 pixels) ran past the time limit of 3 s"), std::string::npos)
+      << skipped["reason"];
+}
+
+// Cells run size by size (every dataset's 512^2 before any 1024^2), a size's cachegrind cells
+// after it, and repeatBySize sets the repeats of the big images.
+TEST_F(HarnessTest, CellsRunSizeBySizeWithTheirRepeats) {
+  const std::string config = writeConfig({{"name", "order"},
+                                          {"algorithms", {"reference", "vfray"}},
+                                          {"datasets", {{{"name", "a"}, {"mesh", "builtin:cube-2-tet5"}},
+                                                        {{"name", "b"}, {"mesh", "builtin:cube-3-tet5"}}}},
+                                          {"sizes", {8, 16}},
+                                          {"cachegrindSizes", {8, 4}},
+                                          {"cachegrindAlgorithms", {"vfray"}},
+                                          {"repeat", 3},
+                                          {"repeatBySize", {{"16", 1}}}});
+  std::vector<std::string> keys;
+  std::vector<int> repeats;
+  for (const MatrixCell& cell : expandCells(loadMatrixConfig(config, ""), path("raw")))
+    keys.push_back(cell.key), repeats.push_back(cell.run.repeat);
+  const std::vector<std::string> expected = {
+      "reference/a/8", "vfray/a/8", "reference/b/8", "vfray/b/8", "vfray/a/8-cachegrind", "vfray/b/8-cachegrind",
+      "reference/a/16", "vfray/a/16", "reference/b/16", "vfray/b/16", "vfray/a/4-cachegrind", "vfray/b/4-cachegrind"};
+  EXPECT_EQ(keys, expected);
+  EXPECT_EQ(repeats, (std::vector<int>{3, 3, 3, 3, 1, 1, 1, 1, 1, 1, 1, 1}));
+}
+
 TEST_F(HarnessTest, NonZeroExitKeepsTheChildsMessage) {
   const std::string config = writeConfig({{"name", "bad"},
                                           {"algorithms", {"reference"}},
@@ -225,6 +270,10 @@ TEST_F(HarnessTest, ConfigurationFieldsAreValidated) {
       {{{"options", {{"nosuch", {{}}}}}}, "options.nosuch"},
       {{{"cachegrindAlgorithms", {"nosuch"}}}, "cachegrindAlgorithms"},
       {{{"selftest", {{"crashAt", "8x8"}}}}, "selftest.crashAt"},
+      {{{"repeatBySize", {{"16", 1}}}}, "repeatBySize.16: not one of 'sizes'"},
+      {{{"repeatBySize", {{"8", 0}}}}, "repeatBySize.8"},
+      {{{"repeatBySize", {8, 1}}}, "'repeatBySize'"},
+      {{{"skipOverTimeLimit", 1}}, "'skipOverTimeLimit'"},
       {{{"name", "a/b"}}, "name"},
   };
   for (const auto& [patch, needle] : cases) {
