@@ -10,9 +10,10 @@ shared VM host) slows them alike; a rerun skips what is there (--force measures 
 table on a bigger machine (a different machine writes under its own host name).
 
 Speedup is the median render wall time (over the cycles) of 1 thread and 1 rank over that of
-the configuration. Memory
-per extra thread is (peak heap at T threads - peak heap at 1 thread) / (T - 1): the
-per-thread structures of each algorithm (README.md of each says which)."""
+the configuration. Peak heap is given at 1 thread and at the most threads run: the
+difference is the per-thread structures of each algorithm (README.md of each says which), and
+it can be negative, where threads cut the frame into pieces whose structures are smaller than
+the whole frame's (ZSweep's bands hold the pixel lists of their own rows)."""
 import argparse
 import json
 import os
@@ -148,7 +149,8 @@ def main():
     for d in a.datasets:
         lines += [f"## {d}", ""]
         head = ["algorithm"] + [f"{t} thread{'s' if t > 1 else ''}" for t in thread_cols] + \
-               [f"{r} ranks x 1 thread" for r in rank_cols] + ["heap per extra thread"]
+               [f"{r} ranks x 1 thread" for r in rank_cols] + \
+               [f"peak heap, 1 -> {thread_cols[-1]} threads"]
         lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
         for al in a.algorithms:
             base = runs.get((d, al, 1, 1))
@@ -165,11 +167,9 @@ def main():
                 used = j.get("threads", t)
                 note = f" ({used} used)" if used != t else ""
                 cells.append(f"{fmt_s(s)} ({t1 / s:.2f}x){note}" if (t, r) != (1, 1) else fmt_s(s))
-            extra = [(t, runs[(d, al, t, 1)]) for t in thread_cols if t > 1 and (d, al, t, 1) in runs]
-            if extra:
-                t, j = extra[-1]
-                per = (j["heap"]["peakBytes"] - base["heap"]["peakBytes"]) / (t - 1)
-                cells.append(f"{per / 1e6:.2f} MB")
+            most = runs.get((d, al, thread_cols[-1], 1))
+            if most and thread_cols[-1] > 1:
+                cells.append(f"{base['heap']['peakBytes'] / 1e6:.1f} -> {most['heap']['peakBytes'] / 1e6:.1f} MB")
             else:
                 cells.append("-")
             lines.append("| " + " | ".join(cells) + " |")
