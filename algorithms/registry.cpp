@@ -49,6 +49,13 @@ const AlgorithmEntry* findAlgorithm(std::string_view key) {
   return nullptr;
 }
 
+std::vector<std::string> algorithmKeys(bool withReference) {
+  std::vector<std::string> keys;
+  for (const auto& a : algorithms())
+    if (withReference || a.key != "reference") keys.emplace_back(a.key);
+  return keys;
+}
+
 std::string algorithmList() {
   std::string s;
   for (const auto& a : algorithms()) s += (s.empty() ? "" : ", ") + std::string(a.key);

@@ -18,12 +18,6 @@ namespace {
 
 class EveryAlgorithm : public ::testing::TestWithParam<std::string> {};
 
-std::vector<std::string> keys() {
-  std::vector<std::string> k;
-  for (const auto& a : algorithms()) k.emplace_back(a.key);
-  return k;
-}
-
 TEST_P(EveryAlgorithm, RejectsAnUnknownOption) {
   EXPECT_THROW(createRenderer(GetParam(), Options::parse({"no-such-option=1"})), InputError);
 }
@@ -147,7 +141,7 @@ TEST_P(EveryAlgorithm, ImageIsTheSameForEveryThreadCount) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, EveryAlgorithm, ::testing::ValuesIn(keys()),
+INSTANTIATE_TEST_SUITE_P(Registry, EveryAlgorithm, ::testing::ValuesIn(algorithmKeys()),
                          [](const auto& info) { return info.param; });
 
 }  // namespace

@@ -19,12 +19,6 @@ namespace {
 
 class FrameSplit : public ::testing::TestWithParam<std::string> {};
 
-std::vector<std::string> keys() {
-  std::vector<std::string> k;
-  for (const auto& a : algorithms()) k.emplace_back(a.key);
-  return k;
-}
-
 std::vector<HardScene> scenes() {
   std::vector<HardScene> all = hardScenes(23);
   for (HardScene& s : irregularScenes(29)) all.push_back(std::move(s));
@@ -114,7 +108,7 @@ TEST_P(FrameSplit, ThreadsAndSharesGiveTheSameImage) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, FrameSplit, ::testing::ValuesIn(keys()), [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Registry, FrameSplit, ::testing::ValuesIn(algorithmKeys()), [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace umvr

@@ -21,13 +21,6 @@ namespace {
 
 class IrregularScenes : public ::testing::TestWithParam<std::string> {};
 
-std::vector<std::string> keys() {
-  std::vector<std::string> k;
-  for (const auto& a : algorithms())
-    if (std::string(a.key) != "reference") k.emplace_back(a.key);
-  return k;
-}
-
 // The irregular scenes and two small unstructured TetGen meshes (tests/data/unstructured,
 // made by `umvr-gen --shape torus --tets 400 --quality none --scalar gaussians` (slivers kept)
 // and `umvr-gen --shape hollow-sphere --tets 400 --scalar noise`), each seen obliquely.
@@ -152,7 +145,7 @@ TEST(ExtremeScales, EveryAlgorithmAndPrecisionRendersOrRefuses) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, IrregularScenes, ::testing::ValuesIn(keys()),
+INSTANTIATE_TEST_SUITE_P(Registry, IrregularScenes, ::testing::ValuesIn(algorithmKeys(false)),
                          [](const auto& info) { return info.param; });
 
 }  // namespace

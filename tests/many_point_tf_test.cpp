@@ -14,12 +14,6 @@ namespace {
 
 class ManyPointTransferFunction : public ::testing::TestWithParam<std::string> {};
 
-std::vector<std::string> keys() {
-  std::vector<std::string> k;
-  for (const auto& a : algorithms()) k.emplace_back(a.key);
-  return k;
-}
-
 // 1,000 points below the data range, 2,001 across it (the small function's own points among
 // them) and the rest above it.
 TransferFunction manyPointsOf(const TransferFunction& small, double lo, double hi, int total) {
@@ -66,7 +60,7 @@ TEST_P(ManyPointTransferFunction, RendersTheImageOfTheSmallFunction) {
   EXPECT_GT(alpha, 0.5f) << "the scene must not be clear";
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, ManyPointTransferFunction, ::testing::ValuesIn(keys()),
+INSTANTIATE_TEST_SUITE_P(Registry, ManyPointTransferFunction, ::testing::ValuesIn(algorithmKeys()),
                          [](const auto& info) { return info.param; });
 
 }  // namespace

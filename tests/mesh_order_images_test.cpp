@@ -50,13 +50,7 @@ TEST_P(MeshOrderImages, HilbertOrderDrawsTheSameImage) {
   }
 }
 
-std::vector<std::string> keys() {
-  std::vector<std::string> k;
-  for (const auto& a : algorithms()) k.emplace_back(a.key);
-  return k;
-}
-
-INSTANTIATE_TEST_SUITE_P(Registry, MeshOrderImages, ::testing::ValuesIn(keys()), [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Registry, MeshOrderImages, ::testing::ValuesIn(algorithmKeys()), [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace umvr

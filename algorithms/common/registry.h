@@ -25,6 +25,9 @@ const AlgorithmEntry* findAlgorithm(std::string_view key);
 // Throws InputError for an unknown algorithm or an option it does not take.
 std::unique_ptr<Renderer> createRenderer(std::string_view key, Options options);
 std::string algorithmList();  // "reference, vfray, ..." for messages
+// Every registered key, in registry order (the reference too unless asked not to): the
+// parameters of the tests that run every algorithm.
+std::vector<std::string> algorithmKeys(bool withReference = true);
 // "precision=double|float (default double), neighbours=0|1 (default 0)", or "none": asked of
 // the algorithm itself (its factory run on empty options), so the help cannot drift.
 std::string optionSummary(const AlgorithmEntry& entry);
