@@ -31,7 +31,8 @@
 //   per visible face
 //     computedFaces   face planes (depth, scalar) + the cell  56 B [32 B] per face created,
 //                     across + owning slot; cleared (size 0)  capacity = the largest set
-//                     after every visible face
+//                     after every visible face; with --option keepFaces=KIB a ring of
+//                     that size kept for the whole frame instead (per frame, not grown)
 // The mesh (points, scalars, cells) is the harness's input and is not counted here. On the
 // Blunt Fin (187,395 tets, 512², double): persistent 6.2 MB = 33.2 B/tet, peak of the sum
 // 11.0 MB; per structure in README.md.
@@ -112,7 +113,7 @@ Rgba over(const Rgba& front, const Rgba& back) {
 template <class Real>
 class VfRay final : public Renderer {
  public:
-  explicit VfRay(bool neighbours) : useNeighbours_(neighbours) {}
+  VfRay(bool neighbours, std::size_t keptFaces) : useNeighbours_(neighbours), keptFaces_(keptFaces) {}
 
   std::string_view name() const override { return "vfray"; }
   Capabilities capabilities() const override { return {true, true, true, true}; }
@@ -140,12 +141,13 @@ class VfRay final : public Renderer {
           computedFaces(m.named("computedFaces")),
           creationCounts(m.statistics("creationCounts")) {}
     TrackedVector<StoredPiece<Real>> pixelPieces;
-    TrackedVector<ComputedFace<Real>> computedFaces;
+    FaceStore<Real> computedFaces;
     TrackedVector<std::uint16_t> creationCounts;
-    std::uint64_t bytes() const { return pixelPieces.bytes() + computedFaces.bytes(); }
+    std::uint64_t bytes() const { return pixelPieces.bytes() + computedFaces.faces.bytes(); }
     // Bytes held at the lane's worst moment beyond what it holds now (growth transients).
     std::uint64_t transientBytes() const {
-      return std::max(pixelPieces.peakBytes - pixelPieces.bytes(), computedFaces.peakBytes - computedFaces.bytes());
+      return std::max(pixelPieces.peakBytes - pixelPieces.bytes(),
+                      computedFaces.faces.peakBytes - computedFaces.faces.bytes());
     }
   };
   struct Frame {
@@ -188,6 +190,7 @@ class VfRay final : public Renderer {
   void notePeakTotal(std::uint64_t extra = 0) { peakTotalBytes_ = std::max(peakTotalBytes_, heldBytes() + extra); }
 
   bool useNeighbours_;
+  std::size_t keptFaces_;  // keepFaces: the ring's capacity in faces; 0: the paper's store
   const Mesh* mesh_ = nullptr;
   std::unique_ptr<Persistent> persistent_;
   std::unique_ptr<Frame> frame_;
@@ -269,7 +272,7 @@ void VfRay<Real>::castVisibleFace(Walker<Real>& walker, Lane& lane, const Visibl
   r.i0 = std::max(r.i0, clip.i0), r.i1 = std::min(r.i1, clip.i1);
   r.j0 = std::max(r.j0, clip.j0), r.j1 = std::min(r.j1, clip.j1);
   if (r.i0 > r.i1 || r.j0 > r.j1) return;
-  lane.computedFaces.v.clear();
+  lane.computedFaces.startVisibleFace();
   const Tri st = sortedTri(t);
   const ViewPoint<Real>* vv = fr.viewVertices.v.data();
   const auto& s = mesh.scalars;
@@ -292,7 +295,7 @@ void VfRay<Real>::castVisibleFace(Walker<Real>& walker, Lane& lane, const Visibl
       const Real zIn = entry.depthAt(p), sIn = entry.scalarAt(p);
       consume(i, j, tets ? walker.walkTet(cell, t[0], t[1], t[2], zIn, sIn, p) : walker.walkHex(cell, zIn, sIn, p));
     }
-  pass.maxComputedFaces = std::max(pass.maxComputedFaces, lane.computedFaces.v.size());
+  pass.maxComputedFaces = std::max(pass.maxComputedFaces, lane.computedFaces.faces.v.size());
 }
 
 // The first piece of a pixel is its value. A pixel with a second piece (re-entry) is marked
@@ -393,7 +396,8 @@ void VfRay<Real>::render(const View& view, const Integrator& integrator, Image& 
   for (int t = 0; t < threadCount; ++t) {
     Lane& lane = *fr.lanes[std::size_t(t)];
     lane.creationCounts.assignExact(slots, 0);
-    if (lane.computedFaces.v.capacity() == 0) lane.computedFaces.grow(256);
+    lane.computedFaces.ring = keptFaces_;
+    lane.computedFaces.startFrame();
   }
   collectVisibleFaces();
   notePeakTotal();
@@ -481,7 +485,7 @@ MemoryReport VfRay<Real>::memory() const {
     MemoryReport mine;
     std::swap(mine.entries, r.entries);
     add("pixelPieces", Lifetime::PerFrame, lane->pixelPieces);
-    add("computedFaces", Lifetime::PerVisibleFace, lane->computedFaces);
+    add("computedFaces", keptFaces_ ? Lifetime::PerFrame : Lifetime::PerVisibleFace, lane->computedFaces.faces);
     add("creationCounts", Lifetime::PerFrame, lane->creationCounts);
     r.entries.back().account = Account::Statistics;
     std::swap(mine.entries, r.entries);
@@ -497,8 +501,11 @@ MemoryReport VfRay<Real>::memory() const {
 std::unique_ptr<Renderer> makeVfRay(Options& options) {
   const std::string precision = options.take("precision", "double", {"double", "float"});
   const bool neighbours = options.takeBool("neighbours", false);
-  if (precision == "float") return std::make_unique<VfRay<float>>(neighbours);
-  return std::make_unique<VfRay<double>>(neighbours);
+  // keepFaces=KIB: computedFaces as a ring of that many KiB kept for the whole frame (at least
+  // 1 KiB: a hex's 12 faces must fit at once); 0 is the paper's store.
+  const std::size_t keepBytes = std::size_t(options.takeInt("keepFaces", 0, 0, 1 << 20)) * 1024;
+  if (precision == "float") return std::make_unique<VfRay<float>>(neighbours, keepBytes / sizeof(ComputedFace<float>));
+  return std::make_unique<VfRay<double>>(neighbours, keepBytes / sizeof(ComputedFace<double>));
 }
 
 }  // namespace umvr

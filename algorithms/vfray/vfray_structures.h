@@ -102,4 +102,42 @@ struct TrackedVector {
   }
 };
 
+// computedFaces and its reuse policy. The paper's (ring = 0): emptied when the next visible
+// face starts and grown to the largest set one visible face needs. With --option keepFaces: a
+// ring of fixed capacity kept for the whole frame, so that a face crossed again by a later
+// visible face is not created again; when full, the oldest record is overwritten and the
+// slot that named it fails the owner check from then on.
+template <class Real>
+struct FaceStore {
+  using Face = ComputedFace<Real>;
+  explicit FaceStore(std::pmr::memory_resource* resource) : faces(resource) {}
+  TrackedVector<Face> faces;
+  std::size_t ring = 0;  // 0: the paper's store; otherwise its fixed capacity in faces
+  std::size_t next = 0;  // once the ring is full: the record the next face overwrites
+
+  // Empty, with the capacity the policy starts a frame with.
+  void startFrame() {
+    if (ring > 0) faces.reserveExact(ring);
+    else if (faces.v.capacity() == 0) faces.grow(256);
+    faces.v.clear();
+    next = 0;
+  }
+  void startVisibleFace() {
+    if (ring == 0) faces.v.clear();
+  }
+  // Store f; its index stays valid until `ring` more faces are added (forever in the paper's
+  // store, until the visible face ends).
+  std::uint32_t add(const Face& f) {
+    if (ring == 0 || faces.v.size() < ring) {
+      if (faces.v.size() == faces.v.capacity()) faces.grow(faces.v.size() + 1);
+      faces.v.push_back(f);
+      return std::uint32_t(faces.v.size() - 1);
+    }
+    const std::size_t at = next;
+    next = next + 1 == ring ? 0 : next + 1;
+    faces.v[at] = f;
+    return std::uint32_t(at);
+  }
+};
+
 }  // namespace umvr::vfray

@@ -14,6 +14,7 @@
 #include "../common/synthetic.h"
 #include "../reference/compare.h"
 #include "../reference/reference.h"
+#include "vfray_structures.h"
 
 namespace umvr {
 namespace {
@@ -107,25 +108,90 @@ TEST(VfRay, OutOfOrderPiecesAreCompositedInDepthOrder) {
   }
 }
 
-TEST(VfRay, NeighbourArrayGivesTheSameImage) {
+void expectMemoryAgrees(const Renderer& r, const CountingResource& memory, const std::string& what);
+
+// Every option that changes how faces are found or kept gives the default's image bit for
+// bit, on one thread and on several.
+TEST(VfRay, FaceOptionsGiveTheSameImage) {
   for (const HardScene& scene : hardScenes(33)) {
     const Integrator integrator(IntegratorKind::Exact, scene.tf);
-    CountingResource m0, m1;
-    auto plain = makeWith({}), withNeighbours = makeWith({"neighbours=1"});
-    plain->prepare(scene.mesh, m0);
-    withNeighbours->prepare(scene.mesh, m1);
-    Image i0(scene.view.imageWidth, scene.view.imageHeight), i1 = i0;
-    FrameStats s0, s1;
-    plain->render(scene.view, integrator, i0, s0);
-    withNeighbours->render(scene.view, integrator, i1, s1);
-    EXPECT_EQ(maxAbsDifference(i0, i1), 0.0) << scene.name;
-    EXPECT_EQ(s0.facesCreated, s1.facesCreated) << scene.name;
-    const MemoryReport report = withNeighbours->memory();  // find() points into it
-    const MemoryEntry* n = report.find("neighbours");
-    ASSERT_NE(n, nullptr);
-    EXPECT_EQ(n->currentBytes, scene.mesh.cellCount() * trianglesPerCell(scene.mesh.cellType) * 4);
+    auto renderWith = [&](const std::vector<std::string>& opts, int threads, FrameStats& stats,
+                          std::unique_ptr<Renderer>& r, CountingResource& memory) {
+      r = makeWith(opts);
+      r->setThreads(threads);
+      r->prepare(scene.mesh, memory);
+      Image image(scene.view.imageWidth, scene.view.imageHeight);
+      r->render(scene.view, integrator, image, stats);
+      return image;
+    };
+    CountingResource m0;
+    std::unique_ptr<Renderer> plain;
+    FrameStats s0;
+    const Image i0 = renderWith({}, 1, s0, plain, m0);
     EXPECT_EQ(plain->memory().find("neighbours"), nullptr);
+    for (const auto& opts : {std::vector<std::string>{"neighbours=1"}, {"keepFaces=1"}, {"keepFaces=1024"}})
+      for (const int threads : {1, 2}) {
+        const std::string what = scene.name + " " + opts[0] + " threads=" + std::to_string(threads);
+        CountingResource m1;
+        std::unique_ptr<Renderer> r;
+        FrameStats s1;
+        const Image i1 = renderWith(opts, threads, s1, r, m1);
+        EXPECT_EQ(maxAbsDifference(i0, i1), 0.0) << what;
+        EXPECT_EQ(s1.rays, s0.rays) << what;
+        EXPECT_EQ(s1.unresolvedPixels, 0u) << what;
+        const MemoryReport report = r->memory();  // find() points into it
+        if (opts[0] == "neighbours=1") {
+          if (threads == 1) {
+            EXPECT_EQ(s0.facesCreated, s1.facesCreated) << what;
+          }
+          const MemoryEntry* n = report.find("neighbours");
+          ASSERT_NE(n, nullptr);
+          EXPECT_EQ(n->currentBytes, scene.mesh.cellCount() * trianglesPerCell(scene.mesh.cellType) * 4);
+          continue;
+        }
+        // The ring is allocated once, at most its budget, for the whole frame.
+        const std::size_t budget = std::stoul(opts[0].substr(10)) * 1024;
+        const std::size_t ring = budget / sizeof(vfray::ComputedFace<double>) * sizeof(vfray::ComputedFace<double>);
+        const MemoryEntry* faces = report.find("computedFaces");
+        ASSERT_NE(faces, nullptr);
+        EXPECT_EQ(faces->currentBytes, ring * std::size_t(threads)) << what;
+        EXPECT_EQ(faces->peakBytes, ring * std::size_t(threads)) << what;
+        EXPECT_EQ(faces->lifetime, Lifetime::PerFrame) << what;
+        if (opts[0] == "keepFaces=1") continue;  // smaller than one visible face's set: creates more
+        EXPECT_LE(s1.facesCreated, s0.facesCreated) << what;
+        if (threads == 1) {
+          // Every face the frame needs fits: each is created exactly once.
+          std::uint64_t distinct = 0;
+          for (const std::uint64_t h : s1.faceCreationHistogram) distinct += h;
+          EXPECT_EQ(s1.facesCreated, distinct) << what;
+          EXPECT_EQ(s1.faceCreationHistogram.size(), 2u) << what;
+        }
+      }
   }
+}
+
+// A ring smaller than one visible face's set still gives the image (faces are created again
+// after eviction) and creates more faces than a ring that holds them all.
+TEST(VfRay, SmallFaceRingCreatesFacesAgain) {
+  const Mesh mesh = makeShape("cube", 10, GridSplit::Tet5);
+  const View view = fitView(mesh, {-0.3, -0.4, -1}, {0, 1, 0}, 48, 48);
+  const Integrator integrator(IntegratorKind::Exact, TransferFunction::preset("default", 0, 1, 2));
+  std::uint64_t created[3];
+  Image images[3] = {Image(48, 48), Image(48, 48), Image(48, 48)};
+  const std::vector<std::string> opts[3] = {{}, {"keepFaces=1"}, {"keepFaces=1024"}};
+  for (int k = 0; k < 3; ++k) {
+    CountingResource memory;
+    auto r = makeWith(opts[k]);
+    r->prepare(mesh, memory);
+    FrameStats stats;
+    r->render(view, integrator, images[k], stats);
+    created[k] = stats.facesCreated;
+    expectMemoryAgrees(*r, memory, opts[k].empty() ? "default" : opts[k][0]);
+  }
+  EXPECT_EQ(maxAbsDifference(images[0], images[1]), 0.0);
+  EXPECT_EQ(maxAbsDifference(images[0], images[2]), 0.0);
+  EXPECT_GT(created[1], created[2]);
+  EXPECT_GT(created[0], created[2]);
 }
 
 void expectMemoryAgrees(const Renderer& r, const CountingResource& memory, const std::string& what) {
@@ -156,14 +222,14 @@ TEST(VfRay, MemoryReportMatchesCountingResource) {
       scenes.push_back(std::move(s));
   scenes.push_back(outOfOrderScene());
   for (const HardScene& scene : scenes)
-    for (const auto& opts : {std::vector<std::string>{}, {"neighbours=1"}, {"precision=float"}}) {
+    for (const auto& opts : {std::vector<std::string>{}, {"neighbours=1"}, {"precision=float"}, {"keepFaces=1"}}) {
       CountingResource memory;
       auto vf = makeWith(opts);
       compareWithReference(*vf, memory, scene, IntegratorKind::Exact);
       expectMemoryAgrees(*vf, memory, scene.name + (opts.empty() ? "" : " " + opts[0]));
       const MemoryReport report = vf->memory();
       ASSERT_NE(report.find("computedFaces"), nullptr);
-      EXPECT_EQ(report.find("computedFaces")->lifetime, Lifetime::PerVisibleFace);
+      EXPECT_EQ(report.find("computedFaces")->lifetime, opts == std::vector<std::string>{"keepFaces=1"} ? Lifetime::PerFrame : Lifetime::PerVisibleFace);
       EXPECT_EQ(report.find("faceSlots")->currentBytes, scene.mesh.cellCount() * trianglesPerCell(scene.mesh.cellType) * 4);
     }
 }
@@ -274,7 +340,10 @@ TEST(VfRay, OptionsAreChecked) {
   EXPECT_THROW(makeWith({"bogus=1"}), InputError);
   EXPECT_THROW(makeWith({"precision=half"}), InputError);
   EXPECT_THROW(makeWith({"neighbours=maybe"}), InputError);
-  EXPECT_NO_THROW(makeWith({"precision=float", "neighbours=1"}));
+  EXPECT_THROW(makeWith({"keepFaces=-1"}), InputError);
+  EXPECT_THROW(makeWith({"keepFaces=lots"}), InputError);
+  EXPECT_THROW(makeWith({"keepFaces=1048577"}), InputError);
+  EXPECT_NO_THROW(makeWith({"precision=float", "neighbours=1", "keepFaces=8"}));
   auto r = makeWith({});
   EXPECT_EQ(r->name(), "vfray");
   EXPECT_TRUE(r->capabilities().hexes);

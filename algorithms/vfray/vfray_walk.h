@@ -35,14 +35,15 @@ class Walker {
   using Face = ComputedFace<Real>;
 
   Walker(const Mesh& mesh, const ViewPoint<Real>* view, const UseSet& useSet, const std::uint32_t* neighbours,
-         std::uint32_t* slots, TrackedVector<Face>& faces, std::uint16_t* creations, const Integrator& integrator,
+         std::uint32_t* slots, FaceStore<Real>& store, std::uint16_t* creations, const Integrator& integrator,
          WalkCounters& counters)
       : mesh_(mesh),
         view_(view),
         useSet_(useSet),
         neighbours_(neighbours),
         slots_(slots),
-        faces_(faces),
+        store_(store),
+        faces_(store.faces.v),
         creations_(creations),
         integrator_(integrator),
         counters_(counters),
@@ -114,14 +115,14 @@ class Walker {
                         counters_.degenerateEvents) != 1)
           continue;
         const std::uint32_t at = faceIndex(c * 12 + t, c, tr);
-        const Real z = faces_.v[at].params.depthAt(p);
+        const Real z = faces_[at].params.depthAt(p);
         if (z >= zIn && (best == kNoSlot || z < bestZ)) best = at, bestZ = z;
         if (deepest == kNoSlot || z > deepestZ) deepest = at, deepestZ = z;
       }
       // Rounding may put the only remaining exit a hair in front of the entry.
       if (best == kNoSlot) best = deepest;
       if (best == kNoSlot) break;  // no back face holds p: lost
-      const Face& f = faces_.v[best];
+      const Face& f = faces_[best];
       const Real zOut = f.params.depthAt(p), sOut = f.params.scalarAt(p);
       const std::uint32_t next = f.neighbour;
       integrate(zIn, zOut, sIn, sOut, piece.rgba, carry);
@@ -141,16 +142,17 @@ class Walker {
     ++counters_.segments;
   }
 
-  // The computed face of slot `key` (cell c's triangle t), created on first use in the
-  // current visible face. The reference is valid until the next creation.
-  const Face& face(std::uint32_t key, std::uint32_t c, const Tri& t) { return faces_.v[faceIndex(key, c, t)]; }
+  // The computed face of slot `key` (cell c's triangle t), created when the store does not
+  // hold it (first use in the current visible face; with keepFaces, in the frame since it was
+  // last overwritten). The reference is valid until the next creation.
+  const Face& face(std::uint32_t key, std::uint32_t c, const Tri& t) { return faces_[faceIndex(key, c, t)]; }
 
   std::uint32_t faceIndex(std::uint32_t key, std::uint32_t c, const Tri& t) {
     // Slots are shared by the threads (each with its own computedFaces): a slot another
     // thread wrote fails the owner check here and the face is created again, so relaxed
     // atomic access (a plain load and store on x86) is all that is needed.
     const std::uint32_t s = std::atomic_ref(slots_[key]).load(std::memory_order_relaxed);
-    if (s < faces_.v.size() && faces_.v[s].owner == key) return s;
+    if (s < faces_.size() && faces_[s].owner == key) return s;
     return create(key, c, t);
   }
 
@@ -160,9 +162,7 @@ class Walker {
     const auto& s = mesh_.scalars;
     Face f{makeFaceParams<Real>(a, b, cc, Real(s[st[0]]), Real(s[st[1]]), Real(s[st[2]])),
            neighbours_ ? neighbours_[key] : useSet_.neighbour(mesh_, c, t), key};
-    if (faces_.v.size() == faces_.v.capacity()) faces_.grow(faces_.v.size() + 1);
-    const std::uint32_t at = std::uint32_t(faces_.v.size());
-    faces_.v.push_back(f);
+    const std::uint32_t at = store_.add(f);
     std::atomic_ref(slots_[key]).store(at, std::memory_order_relaxed);
     ++counters_.facesCreated;
     if (creations_[key] != 0xffff) ++creations_[key];  // the thread's own counts
@@ -174,7 +174,8 @@ class Walker {
   const UseSet& useSet_;
   const std::uint32_t* neighbours_;
   std::uint32_t* slots_;
-  TrackedVector<Face>& faces_;
+  FaceStore<Real>& store_;
+  const std::pmr::vector<Face>& faces_;
   std::uint16_t* creations_;
   const Integrator& integrator_;
   WalkCounters& counters_;
