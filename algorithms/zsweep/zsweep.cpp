@@ -46,6 +46,7 @@
 #include <cmath>
 
 #include "../common/cell_topology.h"
+#include "../common/coverage.h"
 #include "../common/parallel.h"
 #include "../common/predicates.h"
 
@@ -128,19 +129,18 @@ void ZSweepRenderer::projectFace(std::uint32_t face, const PixelRange& tile, int
   const std::uint16_t rolesSeenCw = std::uint16_t((odd ? zsweep::kUnitEnds : 0) | (even ? zsweep::kUnitStarts : 0));
   ++stats.facesCreated;
   const std::uint32_t stride = std::uint32_t(tile.i1 - tile.i0 + 1);
-  for (int j = r.j0; j <= r.j1; ++j) {
-    for (int i = r.i0; i <= r.i1; ++i) {
-      const P2 p = Camera::pixelCenter(i, j);
-      const int hit = triangleHitOriented(f.v[0], pa, f.v[1], pb, f.v[2], pc, area, p, stats.degenerateEvents);
-      if (!hit) continue;
-      // An outward boundary triangle seen clockwise (-1) is a front face: the ray enters.
-      const std::int16_t kind = boundary ? (hit * orientation < 0 ? 1 : -1) : 0;
-      const std::uint16_t role = hit > 0 ? rolesSeenCcw : rolesSeenCw;
-      const double depth = std::clamp(fp.depthAt(p), zLo, zHi);
-      const double scalar = std::clamp(fp.scalarAt(p), sLo, sHi);
-      pixels.insert(std::uint32_t(j - tile.j0) * stride + std::uint32_t(i - tile.i0), depth, scalar, kind, role);
-    }
-  }
+  // Every covered pixel centre is hit with the face's orientation (the shared coverage makes
+  // triangleHitOriented's decisions, testing only the pixels next to an edge). An outward
+  // boundary triangle seen clockwise (-1) is a front face: the ray enters.
+  const std::int16_t kind = boundary ? (area * orientation < 0 ? 1 : -1) : 0;
+  const std::uint16_t role = area > 0 ? rolesSeenCcw : rolesSeenCw;
+  const TriangleCoverage coverage(f.v[0], pa, f.v[1], pb, f.v[2], pc, area);
+  coverage.forEach(r, stats.degenerateEvents, [&](int i, int j) {
+    const P2 p = Camera::pixelCenter(i, j);
+    const double depth = std::clamp(fp.depthAt(p), zLo, zHi);
+    const double scalar = std::clamp(fp.scalarAt(p), sLo, sHi);
+    pixels.insert(std::uint32_t(j - tile.j0) * stride + std::uint32_t(i - tile.i0), depth, scalar, kind, role);
+  });
 }
 
 // Sweep every vertex for the pixels of one tile. `alone`: the tile is the whole image and

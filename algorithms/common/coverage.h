@@ -1,0 +1,158 @@
+// The pixel centres a projected triangle covers, row by row, with exactly the decision of
+// triangleHitOriented (the exact, symbolically perturbed fill rule) at every pixel, for the
+// renderers that scan-convert faces. On a row, each edge function is linear in u and changes
+// sign at one crossing; the crossing is computed in double with a certified error bound, so
+// every pixel centre farther than the bound from all three crossings is decided without a
+// predicate (its three edge functions are non-zero, of known sign), and only the pixels within
+// the bound of a crossing, or every pixel of a row that runs along an edge, take the exact
+// test. The covered pixels, the order they are visited in (row-major), and the degenerate
+// events counted are those of calling triangleHitOriented at every pixel of the box.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+
+#include "predicates.h"
+#include "view.h"
+
+namespace umvr {
+
+namespace coverage_detail {
+
+inline constexpr double kUnitRoundoff = 1.1102230246251565e-16;  // 2^-53
+
+// Edge kinds: a crossing per row, horizontal (one sign per row, or zero on the edge's own
+// row), or a slope that overflowed (every row takes the exact test).
+inline constexpr std::uint8_t kCrossing = 0, kHorizontal = 1, kUnsafe = 2;
+
+// floor(x) for |x| < 2^31, exactly (no libm call in the portable build).
+inline int floorInt(double x) {
+  const int n = int(x);
+  return double(n) > x ? n - 1 : n;
+}
+
+// Insertion sort of at most four runs by their first pixel.
+template <class Span>
+inline void sortByStart(Span* s, int n) {
+  for (int k = 1; k < n; ++k)
+    for (int m = k; m > 0 && s[m].i0 < s[m - 1].i0; --m) std::swap(s[m], s[m - 1]);
+}
+
+}  // namespace coverage_detail
+
+class TriangleCoverage {
+ public:
+  // The triangle of vertex ids ia, ib, ic at view-space points a, b, c, whose orientation
+  // area = orient2dSign(a, b, c) is non-zero.
+  TriangleCoverage(std::uint32_t ia, P2 a, std::uint32_t ib, P2 b, std::uint32_t ic, P2 c, int area);
+
+  // visit(i, j) for every pixel of r whose centre the triangle covers (triangleHitOriented
+  // would return `area`), row by row, left to right; degenerateEvents grows as it would.
+  template <class Visit>
+  void forEach(const PixelRange& r, std::uint64_t& degenerateEvents, Visit&& visit) const {
+    for (int j = r.j0; j <= r.j1; ++j) {
+      const RowSpans row = spans(j, r.i0, r.i1);
+      for (int k = 0; k < row.count; ++k) {
+        const Span& s = row.span[k];
+        if (!s.test) {
+          for (int i = s.i0; i <= s.i1; ++i) visit(i, j);
+          continue;
+        }
+        for (int i = s.i0; i <= s.i1; ++i)
+          if (triangleHitOriented(id_[0], p_[0], id_[1], p_[1], id_[2], p_[2], area_, Camera::pixelCenter(i, j),
+                                  degenerateEvents))
+            visit(i, j);
+      }
+    }
+  }
+
+  // Pixel runs of one row, disjoint and left to right: `test` runs need the exact test, the
+  // others are covered. At most the covered run and one run per edge.
+  struct Span {
+    int i0, i1;
+    bool test;
+  };
+  struct RowSpans {
+    int count = 0;
+    Span span[4];
+  };
+  RowSpans spans(int j, int i0, int i1) const;  // inline, below
+
+ private:
+  std::uint32_t id_[3];
+  P2 p_[3];
+  int area_;
+  // Per edge k (p_[k] -> p_[k+1]): the inverse slope du/dv (du for a horizontal edge), its
+  // kind (coverage_detail), and whether a pixel inside lies right of its crossing.
+  double slope_[3];
+  std::uint8_t kind_[3];
+  bool lower_[3];
+};
+
+// Inline: it runs once per row of every projected face.
+inline TriangleCoverage::RowSpans TriangleCoverage::spans(int j, int i0, int i1) const {
+  using namespace coverage_detail;
+  const double v = double(j) + 0.5;
+  // The covered run is lo < u < hi; a pixel centre within an edge's bound of its crossing is
+  // tested.
+  double lo = -INFINITY, hi = INFINITY;
+  bool covered = true;
+  Span tests[3];
+  int testCount = 0;
+  for (int k = 0; k < 3; ++k) {
+    const P2 s = p_[k];
+    if (kind_[k] == kHorizontal) {
+      // On the edge's own row every determinant is 0: the perturbation decides each pixel.
+      if (v == s.v) return {1, {{i0, i1, true}}};
+      const int side = (slope_[k] > 0) == (v > s.v) ? 1 : -1;
+      if (side != area_) covered = false;
+      continue;
+    }
+    if (kind_[k] == kUnsafe) return {1, {{i0, i1, true}}};
+    // x = s.u + slope · (v - s.v) with five roundings (three in the slope): |x - exact| is at
+    // most u·|x| + 5.01·u·|q|, enlarged so that x ± bound rounds outward as well; the last
+    // term covers underflow in the slope or the product. A bound that is not small (a crossing
+    // far away, or not finite) sends the row to the exact test.
+    const double dv = v - s.v, q = slope_[k] * dv, x = s.u + q;
+    const double bound = 8 * kUnitRoundoff * (std::abs(x) + std::abs(q)) + 1e-290 * (1 + std::abs(dv));
+    if (!(bound < 0.25)) return {1, {{i0, i1, true}}};
+    const double xLo = x - bound, xHi = x + bound;
+    if (lower_[k]) lo = std::max(lo, xHi);
+    else hi = std::min(hi, xLo);
+    // Pixel centres are 1 apart and the bound is below 1/4: only the centre floor(x) + 0.5
+    // can lie within it.
+    if (x > double(i0) - 1 && x < double(i1) + 1) {
+      const int n = floorInt(x);
+      const double centre = double(n) + 0.5;
+      if (n >= i0 && n <= i1 && centre >= xLo && centre <= xHi) tests[testCount++] = {n, n, true};
+    }
+  }
+  // The covered run lies strictly beyond every bound, so no test pixel is in it; two edges may
+  // test the same pixel (next to a vertex): once is enough.
+  RowSpans out;
+  sortByStart(tests, testCount);
+  for (int k = 0; k < testCount; ++k)
+    if (out.count == 0 || tests[k].i0 != out.span[out.count - 1].i0) out.span[out.count++] = tests[k];
+  if (covered) {
+    // The first centre above lo and the last below hi, compared exactly.
+    int c0 = i0, c1 = i1;
+    if (lo >= double(i0) + 0.5) {
+      if (!(lo < double(i1) + 0.5)) return out;
+      const int n = floorInt(lo);
+      c0 = double(n) + 0.5 > lo ? n : n + 1;
+    }
+    if (hi <= double(i1) + 0.5) {
+      if (!(hi > double(i0) + 0.5)) return out;
+      const int n = floorInt(hi);
+      c1 = double(n) + 0.5 < hi ? n : n - 1;
+    }
+    if (c0 <= c1) {
+      out.span[out.count++] = {c0, c1, false};
+      sortByStart(out.span, out.count);
+    }
+  }
+  return out;
+}
+
+}  // namespace umvr

@@ -1,0 +1,118 @@
+#include "coverage.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <utility>
+#include <vector>
+
+namespace umvr {
+namespace {
+
+using Pixels = std::vector<std::pair<int, int>>;
+
+struct Tri {
+  std::uint32_t id[3];
+  P2 p[3];
+};
+
+// Every pixel of r where triangleHitOriented says covered, row-major: the decision
+// TriangleCoverage must reproduce, with the same degenerate events.
+Pixels bruteForce(const Tri& t, int area, const PixelRange& r, std::uint64_t& degenerate) {
+  Pixels out;
+  for (int j = r.j0; j <= r.j1; ++j)
+    for (int i = r.i0; i <= r.i1; ++i)
+      if (triangleHitOriented(t.id[0], t.p[0], t.id[1], t.p[1], t.id[2], t.p[2], area, Camera::pixelCenter(i, j),
+                              degenerate))
+        out.push_back({i, j});
+  return out;
+}
+
+struct Compared {
+  int triangles = 0, covered = 0, degenerate = 0;
+};
+
+void expectSameAsBruteForce(const Tri& t, const PixelRange& r, Compared& seen) {
+  const int area = orient2dSign(t.p[0], t.p[1], t.p[2]);
+  if (area == 0) return;
+  std::uint64_t degExpected = 0, degGot = 0;
+  const Pixels expected = bruteForce(t, area, r, degExpected);
+  Pixels got;
+  TriangleCoverage(t.id[0], t.p[0], t.id[1], t.p[1], t.id[2], t.p[2], area).forEach(r, degGot, [&](int i, int j) {
+    got.push_back({i, j});
+  });
+  ASSERT_EQ(got, expected) << "triangle (" << t.p[0].u << ", " << t.p[0].v << ") (" << t.p[1].u << ", " << t.p[1].v
+                           << ") (" << t.p[2].u << ", " << t.p[2].v << ")";
+  ASSERT_EQ(degGot, degExpected);
+  ++seen.triangles;
+  seen.covered += !expected.empty();
+  seen.degenerate += degExpected > 0;
+}
+
+const PixelRange kScreen{0, 47, 0, 47};
+
+TEST(TriangleCoverage, SameAsThePredicateOnRandomTriangles) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> coord(-4.0, 52.0);
+  std::uniform_int_distribution<std::uint32_t> id(0, 1000);
+  Compared seen;
+  for (int n = 0; n < 3000; ++n) {
+    const Tri t{{id(rng), id(rng), id(rng)}, {{coord(rng), coord(rng)}, {coord(rng), coord(rng)}, {coord(rng), coord(rng)}}};
+    expectSameAsBruteForce(t, kScreen, seen);
+  }
+  EXPECT_GT(seen.covered, 2000);
+}
+
+TEST(TriangleCoverage, SameAsThePredicateThroughPixelCentres) {
+  // Vertices on a half-pixel lattice: edges through pixel centres, horizontal edges along
+  // pixel rows, vertices on centres; every determinant that is zero takes the perturbation.
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> half(-4, 100);
+  std::uniform_int_distribution<std::uint32_t> id(0, 5);
+  Compared seen;
+  for (int n = 0; n < 4000; ++n) {
+    Tri t;
+    for (int k = 0; k < 3; ++k) t.id[k] = id(rng) * 3 + std::uint32_t(k), t.p[k] = {0.5 * half(rng), 0.5 * half(rng)};
+    expectSameAsBruteForce(t, kScreen, seen);
+  }
+  EXPECT_GT(seen.degenerate, 1000);
+}
+
+TEST(TriangleCoverage, SameAsThePredicateOnSliversAndExtremeCoordinates) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> coord(0.0, 48.0), unit(-1.0, 1.0);
+  Compared seen;
+  for (int n = 0; n < 2000; ++n) {
+    // A sliver: c within a few ulps to 1e-9 of the line a-b, the line often through centres.
+    const P2 a{std::floor(coord(rng)) + 0.5, coord(rng)}, b{coord(rng), std::floor(coord(rng)) + 0.5};
+    const double s = unit(rng), off = std::ldexp(unit(rng), -int(n % 60) - 10);
+    const P2 c{a.u + s * (b.u - a.u) + off, a.v + s * (b.v - a.v) - off};
+    expectSameAsBruteForce({{1, 2, 3}, {a, b, c}}, kScreen, seen);
+    // Nearly horizontal edges: a slope that overflows (dv subnormal), an edge one ulp off a
+    // pixel row, and far-away vertices.
+    const double tiny = std::ldexp(1.0, -int(n % 1070));
+    expectSameAsBruteForce({{4, 5, 6}, {{-1e150, 0.0}, {1e150, tiny}, {coord(rng), coord(rng)}}}, kScreen, seen);
+    const double row = std::floor(coord(rng)) + 0.5;
+    expectSameAsBruteForce({{9, 8, 7}, {{coord(rng), row}, {coord(rng), std::nextafter(row, 0.0)}, {coord(rng), 1e18}}},
+                           kScreen, seen);
+  }
+  EXPECT_GT(seen.triangles, 5000);
+  EXPECT_GT(seen.covered, 2000);
+}
+
+TEST(TriangleCoverage, OnlyPixelsNearAnEdgeTakeTheExactTest) {
+  // A generic triangle: most rows have no test run at all (the point of the helper).
+  const TriangleCoverage t(0, {3.3, 2.1}, 1, {40.7, 9.9}, 2, {12.2, 44.6}, orient2dSign({3.3, 2.1}, {40.7, 9.9}, {12.2, 44.6}));
+  int tested = 0, covered = 0;
+  for (int j = 0; j < 48; ++j) {
+    const TriangleCoverage::RowSpans row = t.spans(j, 0, 47);
+    for (int k = 0; k < row.count; ++k)
+      (row.span[k].test ? tested : covered) += row.span[k].i1 - row.span[k].i0 + 1;
+  }
+  EXPECT_GT(covered, 500);
+  EXPECT_LE(tested, 3);
+}
+
+}  // namespace
+}  // namespace umvr
