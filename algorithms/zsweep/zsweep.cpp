@@ -37,9 +37,10 @@
 //    the screen region the projected faces covered.
 //  - Orthographic views only, double precision; faces are triangles (a hex quad split along
 //    the diagonal through its smallest vertex id, ARCHITECTURE.md §2).
-//  - Threads (not in the paper): --threads N cuts the image into bands of rows; each band
-//    sweeps every vertex in the shared order and projects only into its own pixels, with its
-//    own pixel lists (README.md, Threads). One thread is one band: the paper's sweep.
+//  - Bands and threads (not in the paper): bands=N or --threads N cut the image into bands
+//    of rows; each band sweeps every vertex in the shared order and projects only into its own
+//    pixels, with its own pixel lists (README.md, Bands and threads). The default on one
+//    thread is one band: the paper's sweep.
 #include "zsweep.h"
 
 #include <algorithm>
@@ -191,12 +192,13 @@ void ZSweepRenderer::render(const View& view, const Integrator& integrator, Imag
   Frame& fr = *frame_;
   projectVertices<double>(camera, *mesh_, fr.viewVertices);
   sortVertices();
-  // Bands of whole rows handed to threads, a few per thread for balance: each band sweeps
-  // every vertex in the shared order and projects only into its own pixels, so a pixel's
-  // units, flushes and colour are the same whatever the band.
-  const int bands = 4 * cutThreads();
-  const TileGrid grid = cutThreads() > 1 ? TileGrid(width, height, width, (height + bands - 1) / bands)
-                                         : TileGrid::whole(width, height);
+  // Bands of whole rows, swept one after the other on one thread (bands=N: a band's lists
+  // stay in cache) or handed to threads, a few per thread for balance: each band sweeps every
+  // vertex in the shared order and projects only into its own pixels, so a pixel's units,
+  // flushes and colour are the same whatever the band.
+  const int bands = bands_ > 0 ? bands_ : (cutThreads() > 1 ? 4 * cutThreads() : 1);
+  const TileGrid grid =
+      bands > 1 ? TileGrid(width, height, width, (height + bands - 1) / bands) : TileGrid::whole(width, height);
   const int threadCount = threadsFor(share().count(grid.count()), threads());
   const bool alone = grid.count() == 1;
   if (alone) fr.faceProjected.assign(faces_->faces().size(), 0);
@@ -258,7 +260,8 @@ std::unique_ptr<Renderer> makeZSweep(Options& options) {
   const std::string flush = options.take("flush", "target", {"target", "vertex", "end"});
   const ZSweepFlush policy =
       flush == "vertex" ? ZSweepFlush::EveryVertex : (flush == "end" ? ZSweepFlush::End : ZSweepFlush::Target);
-  return std::make_unique<ZSweepRenderer>(policy);
+  const int bands = int(options.takeInt("bands", 0, 0, 4096));
+  return std::make_unique<ZSweepRenderer>(policy, bands);
 }
 
 }  // namespace umvr

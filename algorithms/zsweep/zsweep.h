@@ -21,7 +21,9 @@ enum class ZSweepFlush { Target, EveryVertex, End };
 
 class ZSweepRenderer final : public Renderer {
  public:
-  explicit ZSweepRenderer(ZSweepFlush flush = ZSweepFlush::Target) : flush_(flush) {}
+  // bands: rows bands swept one after the other (README.md, Bands); 0 is one band on one
+  // thread (the paper's whole-screen sweep) and four per thread on more.
+  explicit ZSweepRenderer(ZSweepFlush flush = ZSweepFlush::Target, int bands = 0) : flush_(flush), bands_(bands) {}
   std::string_view name() const override { return "zsweep"; }
   Capabilities capabilities() const override { return {true, true, true, true}; }
   void prepare(const Mesh& mesh, CountingResource& memory) override;
@@ -63,13 +65,15 @@ class ZSweepRenderer final : public Renderer {
                    FrameStats& stats);
 
   ZSweepFlush flush_;
+  int bands_;
   const Mesh* mesh_ = nullptr;
   std::unique_ptr<zsweep::FaceTable> faces_;
   std::unique_ptr<Frame> frame_;
   std::uint64_t peakTotalBytes_ = 0;
 };
 
-// Options: flush=target (default, the paper's target-z) | vertex | end.
+// Options: flush=target (default, the paper's target-z) | vertex | end; bands=N (0..4096,
+// default 0: the paper's whole screen on one thread, 4 bands per thread on more).
 std::unique_ptr<Renderer> makeZSweep(Options& options);
 
 }  // namespace umvr

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "../common/error.h"
 #include "../common/hard_scenes.h"
@@ -143,6 +144,55 @@ TEST(ZSweep, ImageDoesNotDependOnFlushPolicy) {
   EXPECT_GT(stats[2].extra.at("maxPixelList"), stats[0].extra.at("maxPixelList"));
   EXPECT_LE(stats[1].extra.at("maxPixelList"), stats[0].extra.at("maxPixelList"));
   for (int k = 1; k < 3; ++k) EXPECT_EQ(stats[k].segments, stats[0].segments);
+}
+
+// bands=N sweeps the screen band after band: every pixel gets the units and flushes of the
+// whole-screen sweep, so the image is the same bit for bit, with lists of one band's size.
+TEST(ZSweep, BandsGiveTheImageOfTheWholeScreenSweep) {
+  for (const HardScene& scene : hardScenes(33)) {
+    SCOPED_TRACE(scene.name);
+    const Integrator integrator(IntegratorKind::Exact, scene.tf);
+    Image whole(scene.view.imageWidth, scene.view.imageHeight);
+    FrameStats wholeStats;
+    CountingResource wholeMemory;
+    ZSweepRenderer one(ZSweepFlush::Target, 1);
+    one.prepare(scene.mesh, wholeMemory);
+    one.render(scene.view, integrator, whole, wholeStats);
+    for (const int bands : {2, 5, 64}) {
+      SCOPED_TRACE(bands);
+      CountingResource memory;
+      auto banded = createRenderer("zsweep", Options::parse({"bands=" + std::to_string(bands)}));
+      banded->prepare(scene.mesh, memory);
+      Image image(scene.view.imageWidth, scene.view.imageHeight);
+      FrameStats stats;
+      banded->render(scene.view, integrator, image, stats);
+      ASSERT_EQ(image.data(), whole.data());
+      EXPECT_EQ(stats.segments, wholeStats.segments);
+      EXPECT_EQ(stats.degenerateEvents, wholeStats.degenerateEvents);
+      EXPECT_EQ(stats.extra.at("unitsInserted"), wholeStats.extra.at("unitsInserted"));
+      // One band's lists at a time.
+      auto listBytes = [](const Renderer& r) {
+        for (const auto& e : r.memory().entries)
+          if (e.name == "pixelLists") return e.currentBytes;
+        return std::uint64_t(0);
+      };
+      EXPECT_LT(listBytes(*banded), listBytes(one));
+    }
+  }
+}
+
+TEST(ZSweep, RejectsBadBands) {
+  for (const char* bad : {"bands=-1", "bands=4097", "bands=two", "bands=", "bands=2x"}) {
+    SCOPED_TRACE(bad);
+    try {
+      createRenderer("zsweep", Options::parse({bad}));
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--option bands="), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(createRenderer("zsweep", Options::parse({"bands=0"})));
+  EXPECT_NO_THROW(createRenderer("zsweep", Options::parse({"bands=4096"})));
 }
 
 TEST(ZSweep, EarlyTerminationStopsCompositing) {
