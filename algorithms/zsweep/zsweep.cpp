@@ -18,6 +18,7 @@
 //   viewVertices     per frame   24 B/vertex: view-space u, v, depth
 //   sweepOrder       per frame   16 B/vertex: (depth, vertex) sorted front to back
 //   faceProjected    per frame   1 B/face: the face was projected this frame
+//   starRows         per frame   with bands only (suite): 8 B/vertex, the rows its faces reach
 //   pixelLists       per frame   16 B/pixel list header + 4 B/pixel dirty list + the unit
 //                                pool: 24 B per unit + 4 B free-stack slot, in chunks of
 //                                16384 units; consumed units are recycled
@@ -45,6 +46,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "../common/cell_topology.h"
 #include "../common/coverage.h"
@@ -85,6 +87,21 @@ double ZSweepRenderer::farthestNeighbourDepth(std::uint32_t vertex) const {
   for (const std::uint32_t* f = faces_->useBegin(vertex); f != faces_->useEnd(vertex); ++f)
     for (std::uint32_t v : faces[*f].v) z = std::max(z, vv[v].z);
   return z;
+}
+
+// The rows each vertex's faces can cover: the union of pixelRange's rows over its faces.
+void ZSweepRenderer::findStarRows(int height) {
+  const auto& vv = frame_->viewVertices;
+  auto& rows = frame_->starRows;
+  rows.assign(vv.size(), RowSpan{INT32_MAX, INT32_MIN});
+  for (const SweepFace& f : faces_->faces()) {
+    const double vLo = std::min({vv[f.v[0]].v, vv[f.v[1]].v, vv[f.v[2]].v});
+    const double vHi = std::max({vv[f.v[0]].v, vv[f.v[1]].v, vv[f.v[2]].v});
+    // As pixelRange (its guard included), clamped to one row outside the image.
+    const auto j0 = std::int32_t(std::clamp(std::floor(vLo - 0.5), -1.0, double(height)));
+    const auto j1 = std::int32_t(std::clamp(std::ceil(vHi - 0.5), -1.0, double(height)));
+    for (const std::uint32_t v : f.v) rows[v].j0 = std::min(rows[v].j0, j0), rows[v].j1 = std::max(rows[v].j1, j1);
+  }
 }
 
 // Whether the sweep meets `face` first at `vertex`: the face's smallest vertex in the sweep
@@ -167,6 +184,7 @@ void ZSweepRenderer::sweepTile(const PixelRange& tile, std::size_t tilePixels, b
       lastFlushZ = key.z;
       if (flush_ == ZSweepFlush::Target) targetZ = farthestNeighbourDepth(key.vertex);
     }
+    if (!alone && (fr.starRows[key.vertex].j1 < tile.j0 || fr.starRows[key.vertex].j0 > tile.j1)) continue;
     for (const std::uint32_t* f = faces_->useBegin(key.vertex); f != faces_->useEnd(key.vertex); ++f) {
       if (alone) {
         if (fr.faceProjected[*f]) continue;
@@ -202,6 +220,7 @@ void ZSweepRenderer::render(const View& view, const Integrator& integrator, Imag
   const int threadCount = threadsFor(share().count(grid.count()), threads());
   const bool alone = grid.count() == 1;
   if (alone) fr.faceProjected.assign(faces_->faces().size(), 0);
+  else findStarRows(height);
   while (int(fr.pixels.size()) < threadCount) fr.pixels.push_back(std::make_unique<zsweep::PixelLists>(fr.memory));
   // Every band's lists are sized for a full band (the last may be shorter), so a thread's
   // lists are allocated once per frame size.
@@ -230,7 +249,8 @@ void ZSweepRenderer::render(const View& view, const Integrator& integrator, Imag
   stats.extra["peakPixelListBytes"] = std::max(stats.extra["peakPixelListBytes"], double(all.peakListBytes));
 
   const std::uint64_t frameBytes =
-      capacityBytes(fr.viewVertices) + capacityBytes(fr.sweepOrder) + capacityBytes(fr.faceProjected) + laneBytes;
+      capacityBytes(fr.viewVertices) + capacityBytes(fr.sweepOrder) + capacityBytes(fr.faceProjected) +
+      capacityBytes(fr.starRows) + laneBytes;
   peakTotalBytes_ = std::max(peakTotalBytes_, faces_->faceBytes() + faces_->useSetBytes() + frameBytes);
 }
 
@@ -248,6 +268,7 @@ MemoryReport ZSweepRenderer::memory() const {
   add("viewVertices", Lifetime::PerFrame, capacityBytes(fr.viewVertices));
   add("sweepOrder", Lifetime::PerFrame, capacityBytes(fr.sweepOrder));
   add("faceProjected", Lifetime::PerFrame, capacityBytes(fr.faceProjected));
+  add("starRows", Lifetime::PerFrame, capacityBytes(fr.starRows));
   // Per-thread lists: one entry, with the bytes of every thread's.
   std::uint64_t listBytes = 0;
   for (const auto& lists : fr.pixels) listBytes += lists->listBytes();

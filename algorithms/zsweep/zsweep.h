@@ -31,6 +31,9 @@ class ZSweepRenderer final : public Renderer {
   MemoryReport memory() const override;
 
  private:
+  struct RowSpan {
+    std::int32_t j0, j1;
+  };
   struct SweepKey {
     double z;
     std::uint32_t vertex;
@@ -39,13 +42,16 @@ class ZSweepRenderer final : public Renderer {
   struct Frame {
     explicit Frame(CountingResource& m)
         : memory(m), viewVertices(m.named("viewVertices")), sweepOrder(m.named("sweepOrder")),
-          faceProjected(m.named("faceProjected")) {
+          faceProjected(m.named("faceProjected")), starRows(m.named("starRows")) {
       pixels.push_back(std::make_unique<zsweep::PixelLists>(m));
     }
     CountingResource& memory;
     std::pmr::vector<ViewPoint<double>> viewVertices;
     std::pmr::vector<SweepKey> sweepOrder;
     std::pmr::vector<std::uint8_t> faceProjected;
+    // With bands: per vertex, the first and last pixel row its faces can cover, so that a
+    // band skips the vertices whose faces cannot reach it.
+    std::pmr::vector<RowSpan> starRows;
     // One per thread: the pixel lists of the tile the thread sweeps (the whole image with
     // one thread).
     std::vector<std::unique_ptr<zsweep::PixelLists>> pixels;
@@ -57,6 +63,7 @@ class ZSweepRenderer final : public Renderer {
   };
 
   void sortVertices();
+  void findStarRows(int height);
   double farthestNeighbourDepth(std::uint32_t vertex) const;
   bool firstInSweep(std::uint32_t vertex, std::uint32_t face) const;
   void sweepTile(const PixelRange& tile, std::size_t tilePixels, bool alone, const Integrator& integrator,
