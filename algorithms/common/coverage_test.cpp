@@ -52,30 +52,34 @@ void expectSameAsBruteForce(const Tri& t, const PixelRange& r, Compared& seen) {
 
 const PixelRange kScreen{0, 47, 0, 47};
 
+// n triangles drawn by make(rng), each compared with the brute force.
+template <class Make>
+Compared compareMany(std::uint64_t seed, int n, Make&& make) {
+  std::mt19937_64 rng(seed);
+  Compared seen;
+  for (int k = 0; k < n; ++k) expectSameAsBruteForce(make(rng), kScreen, seen);
+  return seen;
+}
+
 TEST(TriangleCoverage, SameAsThePredicateOnRandomTriangles) {
-  std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> coord(-4.0, 52.0);
   std::uniform_int_distribution<std::uint32_t> id(0, 1000);
-  Compared seen;
-  for (int n = 0; n < 3000; ++n) {
-    const Tri t{{id(rng), id(rng), id(rng)}, {{coord(rng), coord(rng)}, {coord(rng), coord(rng)}, {coord(rng), coord(rng)}}};
-    expectSameAsBruteForce(t, kScreen, seen);
-  }
+  const Compared seen = compareMany(7, 3000, [&](std::mt19937_64& rng) {
+    return Tri{{id(rng), id(rng), id(rng)}, {{coord(rng), coord(rng)}, {coord(rng), coord(rng)}, {coord(rng), coord(rng)}}};
+  });
   EXPECT_GT(seen.covered, 2000);
 }
 
 TEST(TriangleCoverage, SameAsThePredicateThroughPixelCentres) {
   // Vertices on a half-pixel lattice: edges through pixel centres, horizontal edges along
   // pixel rows, vertices on centres; every determinant that is zero takes the perturbation.
-  std::mt19937_64 rng(11);
   std::uniform_int_distribution<int> half(-4, 100);
   std::uniform_int_distribution<std::uint32_t> id(0, 5);
-  Compared seen;
-  for (int n = 0; n < 4000; ++n) {
+  const Compared seen = compareMany(11, 4000, [&](std::mt19937_64& rng) {
     Tri t;
     for (int k = 0; k < 3; ++k) t.id[k] = id(rng) * 3 + std::uint32_t(k), t.p[k] = {0.5 * half(rng), 0.5 * half(rng)};
-    expectSameAsBruteForce(t, kScreen, seen);
-  }
+    return t;
+  });
   EXPECT_GT(seen.degenerate, 1000);
 }
 
