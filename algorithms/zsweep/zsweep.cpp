@@ -28,7 +28,8 @@
 // Deviations from the paper (README.md explains each):
 //  - Coverage is decided by the suite's exact, symbolically perturbed predicate
 //    (triangleHit) at pixel centres, as in every ray caster here, instead of a scan
-//    converter's fill rule; so a pixel ray's units are exactly its cell crossings.
+//    converter's fill rule; so a pixel ray's units are exactly its cell crossings. The
+//    shared TriangleCoverage scans a face row by row and makes the same decisions.
 //  - Unit depths and scalars are clamped to their face's vertex range, which keeps a unit
 //    of a not yet projected face from landing in front of the sweep plane.
 //  - Empty space is decided by a count of boundary entries minus exits, not by the flag of
