@@ -18,6 +18,7 @@
 //   viewVertices     per frame   24 B/vertex: view-space u, v, depth
 //   sweepOrder       per frame   16 B/vertex: (depth, vertex) sorted front to back
 //   faceProjected    per frame   1 B/face: the face was projected this frame
+//   starRows         per frame   with bands only (suite): 8 B/vertex, the rows its faces reach
 //   pixelLists       per frame   16 B/pixel list header + 4 B/pixel dirty list + the unit
 //                                pool: 24 B per unit + 4 B free-stack slot, in chunks of
 //                                16384 units; consumed units are recycled
@@ -27,7 +28,8 @@
 // Deviations from the paper (README.md explains each):
 //  - Coverage is decided by the suite's exact, symbolically perturbed predicate
 //    (triangleHit) at pixel centres, as in every ray caster here, instead of a scan
-//    converter's fill rule; so a pixel ray's units are exactly its cell crossings.
+//    converter's fill rule; so a pixel ray's units are exactly its cell crossings. The
+//    shared TriangleCoverage scans a face row by row and makes the same decisions.
 //  - Unit depths and scalars are clamped to their face's vertex range, which keeps a unit
 //    of a not yet projected face from landing in front of the sweep plane.
 //  - Empty space is decided by a count of boundary entries minus exits, not by the flag of
@@ -37,15 +39,18 @@
 //    the screen region the projected faces covered.
 //  - Orthographic views only, double precision; faces are triangles (a hex quad split along
 //    the diagonal through its smallest vertex id, ARCHITECTURE.md §2).
-//  - Threads (not in the paper): --threads N cuts the image into bands of rows; each band
-//    sweeps every vertex in the shared order and projects only into its own pixels, with its
-//    own pixel lists (README.md, Threads). One thread is one band: the paper's sweep.
+//  - Bands and threads (not in the paper): bands=N or --threads N cut the image into bands
+//    of rows; each band sweeps every vertex in the shared order and projects only into its own
+//    pixels, with its own pixel lists (README.md, Bands and threads). The default on one
+//    thread is one band: the paper's sweep.
 #include "zsweep.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "../common/cell_topology.h"
+#include "../common/coverage.h"
 #include "../common/parallel.h"
 #include "../common/predicates.h"
 
@@ -83,6 +88,21 @@ double ZSweepRenderer::farthestNeighbourDepth(std::uint32_t vertex) const {
   for (const std::uint32_t* f = faces_->useBegin(vertex); f != faces_->useEnd(vertex); ++f)
     for (std::uint32_t v : faces[*f].v) z = std::max(z, vv[v].z);
   return z;
+}
+
+// The rows each vertex's faces can cover: the union of pixelRange's rows over its faces.
+void ZSweepRenderer::findStarRows(int height) {
+  const auto& vv = frame_->viewVertices;
+  auto& rows = frame_->starRows;
+  rows.assign(vv.size(), RowSpan{INT32_MAX, INT32_MIN});
+  for (const SweepFace& f : faces_->faces()) {
+    const double vLo = std::min({vv[f.v[0]].v, vv[f.v[1]].v, vv[f.v[2]].v});
+    const double vHi = std::max({vv[f.v[0]].v, vv[f.v[1]].v, vv[f.v[2]].v});
+    // As pixelRange (its guard included), clamped to one row outside the image.
+    const auto j0 = std::int32_t(std::clamp(std::floor(vLo - 0.5), -1.0, double(height)));
+    const auto j1 = std::int32_t(std::clamp(std::ceil(vHi - 0.5), -1.0, double(height)));
+    for (const std::uint32_t v : f.v) rows[v].j0 = std::min(rows[v].j0, j0), rows[v].j1 = std::max(rows[v].j1, j1);
+  }
 }
 
 // Whether the sweep meets `face` first at `vertex`: the face's smallest vertex in the sweep
@@ -128,19 +148,18 @@ void ZSweepRenderer::projectFace(std::uint32_t face, const PixelRange& tile, int
   const std::uint16_t rolesSeenCw = std::uint16_t((odd ? zsweep::kUnitEnds : 0) | (even ? zsweep::kUnitStarts : 0));
   ++stats.facesCreated;
   const std::uint32_t stride = std::uint32_t(tile.i1 - tile.i0 + 1);
-  for (int j = r.j0; j <= r.j1; ++j) {
-    for (int i = r.i0; i <= r.i1; ++i) {
-      const P2 p = Camera::pixelCenter(i, j);
-      const int hit = triangleHitOriented(f.v[0], pa, f.v[1], pb, f.v[2], pc, area, p, stats.degenerateEvents);
-      if (!hit) continue;
-      // An outward boundary triangle seen clockwise (-1) is a front face: the ray enters.
-      const std::int16_t kind = boundary ? (hit * orientation < 0 ? 1 : -1) : 0;
-      const std::uint16_t role = hit > 0 ? rolesSeenCcw : rolesSeenCw;
-      const double depth = std::clamp(fp.depthAt(p), zLo, zHi);
-      const double scalar = std::clamp(fp.scalarAt(p), sLo, sHi);
-      pixels.insert(std::uint32_t(j - tile.j0) * stride + std::uint32_t(i - tile.i0), depth, scalar, kind, role);
-    }
-  }
+  // Every covered pixel centre is hit with the face's orientation (the shared coverage makes
+  // triangleHitOriented's decisions, testing only the pixels next to an edge). An outward
+  // boundary triangle seen clockwise (-1) is a front face: the ray enters.
+  const std::int16_t kind = boundary ? (area * orientation < 0 ? 1 : -1) : 0;
+  const std::uint16_t role = area > 0 ? rolesSeenCcw : rolesSeenCw;
+  const TriangleCoverage coverage(f.v[0], pa, f.v[1], pb, f.v[2], pc, area);
+  coverage.forEach(r, stats.degenerateEvents, [&](int i, int j) {
+    const P2 p = Camera::pixelCenter(i, j);
+    const double depth = std::clamp(fp.depthAt(p), zLo, zHi);
+    const double scalar = std::clamp(fp.scalarAt(p), sLo, sHi);
+    pixels.insert(std::uint32_t(j - tile.j0) * stride + std::uint32_t(i - tile.i0), depth, scalar, kind, role);
+  });
 }
 
 // Sweep every vertex for the pixels of one tile. `alone`: the tile is the whole image and
@@ -166,6 +185,7 @@ void ZSweepRenderer::sweepTile(const PixelRange& tile, std::size_t tilePixels, b
       lastFlushZ = key.z;
       if (flush_ == ZSweepFlush::Target) targetZ = farthestNeighbourDepth(key.vertex);
     }
+    if (!alone && (fr.starRows[key.vertex].j1 < tile.j0 || fr.starRows[key.vertex].j0 > tile.j1)) continue;
     for (const std::uint32_t* f = faces_->useBegin(key.vertex); f != faces_->useEnd(key.vertex); ++f) {
       if (alone) {
         if (fr.faceProjected[*f]) continue;
@@ -191,15 +211,17 @@ void ZSweepRenderer::render(const View& view, const Integrator& integrator, Imag
   Frame& fr = *frame_;
   projectVertices<double>(camera, *mesh_, fr.viewVertices);
   sortVertices();
-  // Bands of whole rows handed to threads, a few per thread for balance: each band sweeps
-  // every vertex in the shared order and projects only into its own pixels, so a pixel's
-  // units, flushes and colour are the same whatever the band.
-  const int bands = 4 * cutThreads();
-  const TileGrid grid = cutThreads() > 1 ? TileGrid(width, height, width, (height + bands - 1) / bands)
-                                         : TileGrid::whole(width, height);
+  // Bands of whole rows, swept one after the other on one thread (bands=N: a band's lists
+  // stay in cache) or handed to threads, a few per thread for balance: each band sweeps every
+  // vertex in the shared order and projects only into its own pixels, so a pixel's units,
+  // flushes and colour are the same whatever the band.
+  const int bands = bands_ > 0 ? bands_ : (cutThreads() > 1 ? 4 * cutThreads() : 1);
+  const TileGrid grid =
+      bands > 1 ? TileGrid(width, height, width, (height + bands - 1) / bands) : TileGrid::whole(width, height);
   const int threadCount = threadsFor(share().count(grid.count()), threads());
   const bool alone = grid.count() == 1;
   if (alone) fr.faceProjected.assign(faces_->faces().size(), 0);
+  else findStarRows(height);
   while (int(fr.pixels.size()) < threadCount) fr.pixels.push_back(std::make_unique<zsweep::PixelLists>(fr.memory));
   // Every band's lists are sized for a full band (the last may be shorter), so a thread's
   // lists are allocated once per frame size.
@@ -228,7 +250,8 @@ void ZSweepRenderer::render(const View& view, const Integrator& integrator, Imag
   stats.extra["peakPixelListBytes"] = std::max(stats.extra["peakPixelListBytes"], double(all.peakListBytes));
 
   const std::uint64_t frameBytes =
-      capacityBytes(fr.viewVertices) + capacityBytes(fr.sweepOrder) + capacityBytes(fr.faceProjected) + laneBytes;
+      capacityBytes(fr.viewVertices) + capacityBytes(fr.sweepOrder) + capacityBytes(fr.faceProjected) +
+      capacityBytes(fr.starRows) + laneBytes;
   peakTotalBytes_ = std::max(peakTotalBytes_, faces_->faceBytes() + faces_->useSetBytes() + frameBytes);
 }
 
@@ -246,6 +269,7 @@ MemoryReport ZSweepRenderer::memory() const {
   add("viewVertices", Lifetime::PerFrame, capacityBytes(fr.viewVertices));
   add("sweepOrder", Lifetime::PerFrame, capacityBytes(fr.sweepOrder));
   add("faceProjected", Lifetime::PerFrame, capacityBytes(fr.faceProjected));
+  add("starRows", Lifetime::PerFrame, capacityBytes(fr.starRows));
   // Per-thread lists: one entry, with the bytes of every thread's.
   std::uint64_t listBytes = 0;
   for (const auto& lists : fr.pixels) listBytes += lists->listBytes();
@@ -258,7 +282,8 @@ std::unique_ptr<Renderer> makeZSweep(Options& options) {
   const std::string flush = options.take("flush", "target", {"target", "vertex", "end"});
   const ZSweepFlush policy =
       flush == "vertex" ? ZSweepFlush::EveryVertex : (flush == "end" ? ZSweepFlush::End : ZSweepFlush::Target);
-  return std::make_unique<ZSweepRenderer>(policy);
+  const int bands = int(options.takeInt("bands", 0, 0, 4096));
+  return std::make_unique<ZSweepRenderer>(policy, bands);
 }
 
 }  // namespace umvr

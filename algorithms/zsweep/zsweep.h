@@ -21,7 +21,9 @@ enum class ZSweepFlush { Target, EveryVertex, End };
 
 class ZSweepRenderer final : public Renderer {
  public:
-  explicit ZSweepRenderer(ZSweepFlush flush = ZSweepFlush::Target) : flush_(flush) {}
+  // bands: rows bands swept one after the other (README.md, Bands); 0 is one band on one
+  // thread (the paper's whole-screen sweep) and four per thread on more.
+  explicit ZSweepRenderer(ZSweepFlush flush = ZSweepFlush::Target, int bands = 0) : flush_(flush), bands_(bands) {}
   std::string_view name() const override { return "zsweep"; }
   Capabilities capabilities() const override { return {true, true, true, true}; }
   void prepare(const Mesh& mesh, CountingResource& memory) override;
@@ -29,6 +31,9 @@ class ZSweepRenderer final : public Renderer {
   MemoryReport memory() const override;
 
  private:
+  struct RowSpan {
+    std::int32_t j0, j1;
+  };
   struct SweepKey {
     double z;
     std::uint32_t vertex;
@@ -37,13 +42,16 @@ class ZSweepRenderer final : public Renderer {
   struct Frame {
     explicit Frame(CountingResource& m)
         : memory(m), viewVertices(m.named("viewVertices")), sweepOrder(m.named("sweepOrder")),
-          faceProjected(m.named("faceProjected")) {
+          faceProjected(m.named("faceProjected")), starRows(m.named("starRows")) {
       pixels.push_back(std::make_unique<zsweep::PixelLists>(m));
     }
     CountingResource& memory;
     std::pmr::vector<ViewPoint<double>> viewVertices;
     std::pmr::vector<SweepKey> sweepOrder;
     std::pmr::vector<std::uint8_t> faceProjected;
+    // With bands: per vertex, the first and last pixel row its faces can cover, so that a
+    // band skips the vertices whose faces cannot reach it.
+    std::pmr::vector<RowSpan> starRows;
     // One per thread: the pixel lists of the tile the thread sweeps (the whole image with
     // one thread).
     std::vector<std::unique_ptr<zsweep::PixelLists>> pixels;
@@ -55,6 +63,7 @@ class ZSweepRenderer final : public Renderer {
   };
 
   void sortVertices();
+  void findStarRows(int height);
   double farthestNeighbourDepth(std::uint32_t vertex) const;
   bool firstInSweep(std::uint32_t vertex, std::uint32_t face) const;
   void sweepTile(const PixelRange& tile, std::size_t tilePixels, bool alone, const Integrator& integrator,
@@ -63,13 +72,15 @@ class ZSweepRenderer final : public Renderer {
                    FrameStats& stats);
 
   ZSweepFlush flush_;
+  int bands_;
   const Mesh* mesh_ = nullptr;
   std::unique_ptr<zsweep::FaceTable> faces_;
   std::unique_ptr<Frame> frame_;
   std::uint64_t peakTotalBytes_ = 0;
 };
 
-// Options: flush=target (default, the paper's target-z) | vertex | end.
+// Options: flush=target (default, the paper's target-z) | vertex | end; bands=N (0..4096,
+// default 0: the paper's whole screen on one thread, 4 bands per thread on more).
 std::unique_ptr<Renderer> makeZSweep(Options& options);
 
 }  // namespace umvr
