@@ -73,7 +73,10 @@ std::vector<std::string> peerArgv(const RunArgs& args) {
   const PeerEntry* p = findPeer(args.algorithm);
   if (!p) throw InputError("--algorithm " + args.algorithm + ": not a peer (" + peerList() + ")");
   std::vector<std::string> argv;
-  if (!haveDisplay()) argv = {onPath("xvfb-run"), "-a", "-s", "-screen 0 640x480x24"};
+  // xvfb-run -a takes the first free display from -n on, and two started at once take the
+  // same one (one then fails: "bad X server connection"); start each search at its own number.
+  if (!haveDisplay())
+    argv = {onPath("xvfb-run"), "-a", "-n", std::to_string(100 + getpid() % 800), "-s", "-screen 0 640x480x24"};
   argv.push_back(besideSelf(p->executable));
   for (const std::string& a : toArgv(args)) argv.push_back(a);
   return argv;

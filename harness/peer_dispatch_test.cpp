@@ -37,9 +37,11 @@ TEST(PeerDispatch, ArgvCarriesTheRunArgumentsAndAddsXvfbWithoutDisplay) {
   EXPECT_EQ(rest, toArgv(a));
   unsetenv("DISPLAY");
   argv = peerArgv(a);
-  EXPECT_EQ(argv.size(), toArgv(a).size() + 5);
+  EXPECT_EQ(argv.size(), toArgv(a).size() + 7);
   EXPECT_EQ(argv[1], "-a");
-  EXPECT_TRUE(argv[4].ends_with("/umvr-vtk-peer")) << argv[4];
+  EXPECT_EQ(argv[2], "-n");
+  EXPECT_GE(std::stoi(argv[3]), 100);
+  EXPECT_TRUE(argv[6].ends_with("/umvr-vtk-peer")) << argv[6];
   if (saved) setenv("DISPLAY", savedDisplay.c_str(), 1);
 }
 

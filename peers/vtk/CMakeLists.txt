@@ -25,7 +25,10 @@ vtk_module_autoinit(TARGETS vtk_peer_test MODULES ${VTK_LIBRARIES})
 target_compile_definitions(vtk_peer_test PRIVATE UMVR_EXE="$<TARGET_FILE:umvr>")
 add_dependencies(vtk_peer_test umvr)
 if(UMVR_XVFB_RUN)
-  add_test(NAME vtk_peer_test COMMAND ${UMVR_XVFB_RUN} -a $<TARGET_FILE:vtk_peer_test>)
+  # Each run searches for a free display from its own number: xvfb-run -a processes started
+  # at once from :99 take the same display (builds of several checkouts test side by side).
+  add_test(NAME vtk_peer_test COMMAND sh -c "exec '${UMVR_XVFB_RUN}' -a -n $((100 + $$ % 800)) \"$0\""
+           $<TARGET_FILE:vtk_peer_test>)
 else()
   add_test(NAME vtk_peer_test COMMAND $<TARGET_FILE:vtk_peer_test>)
 endif()
