@@ -315,7 +315,11 @@ TEST_F(HarnessTest, TimeOutKillsTheChildsWholeProcessGroup) {
   const ChildResult r = runChild({"/bin/sh", "-c", "sleep " + marker + " & sleep " + marker + "; wait"}, limits,
                                  path("sh.log"));
   EXPECT_TRUE(r.timedOut);
-  EXPECT_EQ(processesWith("sleep" + std::string(1, '\0') + marker), 0);
+  // A killed process stays listed until the kernel has torn it down, which a loaded machine
+  // may take a moment to do: wait for that, not for the sleeps to end (31 s).
+  const std::string sleeper = "sleep" + std::string(1, '\0') + marker;
+  for (int k = 0; k < 100 && processesWith(sleeper) > 0; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(processesWith(sleeper), 0);
 }
 
 TEST_F(HarnessTest, MemoryLimitIsReportedAsOutOfMemory) {
