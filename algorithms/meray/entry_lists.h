@@ -6,7 +6,8 @@
 //
 // A boundary triangle is visible when it is front-facing (clockwise in view space); pixel
 // (i, j) gets an entry when triangleHit at its centre is -1, the same perturbed fill rule the
-// walk and the reference use, so an entry exists exactly where the ray enters the mesh. Two
+// walk and the reference use, so an entry exists exactly where the ray enters the mesh (the
+// shared TriangleCoverage makes those decisions, testing only the pixels next to an edge). Two
 // passes over the visible faces (count, then fill) keep the lists in one contiguous array
 // without a temporary; the face's parameters are asked of the face store once per face, when
 // its first pixel is found, and give each entry's depth.
@@ -16,6 +17,7 @@
 #include <cstdint>
 #include <memory_resource>
 
+#include "../common/coverage.h"
 #include "../common/predicates.h"
 #include "../common/stats.h"
 #include "../common/view.h"
@@ -84,10 +86,9 @@ void buildEntryLists(const Mesh& mesh, const std::uint32_t* neighbours, const Vi
   std::uint64_t uncounted = 0;
   entry_detail::forVisibleBoundaryFaces<kFaces>(
       mesh, neighbours, vv, width, height, [&](std::uint32_t, const Tri& t, P2 a, P2 b, P2 c, const PixelRange& r) {
-        for (int j = r.j0; j <= r.j1; ++j)
-          for (int i = r.i0; i <= r.i1; ++i)
-            if (triangleHit(t[0], a, t[1], b, t[2], c, Camera::pixelCenter(i, j), uncounted) == -1)
-              ++off[std::size_t(j) * width + i + 1];
+        TriangleCoverage(t[0], a, t[1], b, t[2], c, -1).forEach(r, uncounted, [&](int i, int j) {
+          ++off[std::size_t(j) * width + i + 1];
+        });
       });
   for (std::size_t p = 0; p < pixels; ++p) off[p + 1] += off[p];
   resizeDiscarding(lists.entries, off[pixels]);
@@ -97,13 +98,10 @@ void buildEntryLists(const Mesh& mesh, const std::uint32_t* neighbours, const Vi
       mesh, neighbours, vv, width, height, [&](std::uint32_t cf, const Tri& t, P2 a, P2 b, P2 c, const PixelRange& r) {
         FaceParams<double> fp{};
         bool created = false;
-        for (int j = r.j0; j <= r.j1; ++j)
-          for (int i = r.i0; i <= r.i1; ++i) {
-            const P2 p = Camera::pixelCenter(i, j);
-            if (triangleHit(t[0], a, t[1], b, t[2], c, p, stats.degenerateEvents) != -1) continue;
-            if (!created) fp = store.params(cf, CellAdjacency::kNoCell, t, stats), created = true;
-            entries[off[std::size_t(j) * width + i]++] = {fp.depthAt(p), cf, 0};
-          }
+        TriangleCoverage(t[0], a, t[1], b, t[2], c, -1).forEach(r, stats.degenerateEvents, [&](int i, int j) {
+          if (!created) fp = store.params(cf, CellAdjacency::kNoCell, t, stats), created = true;
+          entries[off[std::size_t(j) * width + i]++] = {fp.depthAt(Camera::pixelCenter(i, j)), cf, 0};
+        });
       });
   for (std::size_t p = pixels; p > 0; --p) off[p] = off[p - 1];
   off[0] = 0;
