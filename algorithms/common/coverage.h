@@ -51,16 +51,25 @@ class TriangleCoverage {
   // would return `area`), row by row, left to right; degenerateEvents grows as it would.
   template <class Visit>
   void forEach(const PixelRange& r, std::uint64_t& degenerateEvents, Visit&& visit) const {
+    forEach(r, degenerateEvents, [](int, int) { return true; }, visit);
+  }
+
+  // The same, restricted to the pixels keep(i, j) accepts; keep is asked before the exact
+  // test, so a rejected pixel counts no degenerate event (as when a caller filters first and
+  // then calls the predicate).
+  template <class Keep, class Visit>
+  void forEach(const PixelRange& r, std::uint64_t& degenerateEvents, Keep&& keep, Visit&& visit) const {
     for (int j = r.j0; j <= r.j1; ++j) {
       const RowSpans row = spans(j, r.i0, r.i1);
       for (int k = 0; k < row.count; ++k) {
         const Span& s = row.span[k];
         if (!s.test) {
-          for (int i = s.i0; i <= s.i1; ++i) visit(i, j);
+          for (int i = s.i0; i <= s.i1; ++i)
+            if (keep(i, j)) visit(i, j);
           continue;
         }
         for (int i = s.i0; i <= s.i1; ++i)
-          if (triangleHitOriented(id_[0], p_[0], id_[1], p_[1], id_[2], p_[2], area_, Camera::pixelCenter(i, j),
+          if (keep(i, j) && triangleHitOriented(id_[0], p_[0], id_[1], p_[1], id_[2], p_[2], area_, Camera::pixelCenter(i, j),
                                   degenerateEvents))
             visit(i, j);
       }

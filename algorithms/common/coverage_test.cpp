@@ -105,6 +105,39 @@ TEST(TriangleCoverage, SameAsThePredicateOnSliversAndExtremeCoordinates) {
   EXPECT_GT(seen.covered, 2000);
 }
 
+TEST(TriangleCoverage, KeepFiltersBeforeTheExactTest) {
+  // Vertices on pixel centres and edges through them: the exact test meets zero determinants.
+  // Only the pixels keep accepts are visited, and only their degenerate events are counted.
+  std::uniform_int_distribution<int> half(-4, 100);
+  std::mt19937_64 rng(17);
+  int withDegenerate = 0, rejectedDegenerate = 0;
+  for (int n = 0; n < 2000; ++n) {
+    Tri t{{3, 1, 2}, {}};
+    for (int k = 0; k < 3; ++k) t.p[k] = {0.5 * half(rng), 0.5 * half(rng)};
+    const int area = orient2dSign(t.p[0], t.p[1], t.p[2]);
+    if (area == 0) continue;
+    auto keep = [](int i, int j) { return (i + 2 * j) % 3 != 0; };
+    Pixels expected;
+    std::uint64_t degExpected = 0, degAll = 0;
+    for (int j = kScreen.j0; j <= kScreen.j1; ++j)
+      for (int i = kScreen.i0; i <= kScreen.i1; ++i)
+        if (keep(i, j) && triangleHitOriented(t.id[0], t.p[0], t.id[1], t.p[1], t.id[2], t.p[2], area,
+                                              Camera::pixelCenter(i, j), degExpected))
+          expected.push_back({i, j});
+    bruteForce(t, area, kScreen, degAll);
+    Pixels got;
+    std::uint64_t degGot = 0;
+    TriangleCoverage(t.id[0], t.p[0], t.id[1], t.p[1], t.id[2], t.p[2], area)
+        .forEach(kScreen, degGot, keep, [&](int i, int j) { got.push_back({i, j}); });
+    ASSERT_EQ(got, expected);
+    ASSERT_EQ(degGot, degExpected);
+    withDegenerate += degExpected > 0;
+    rejectedDegenerate += degAll > degExpected;
+  }
+  EXPECT_GT(withDegenerate, 300);
+  EXPECT_GT(rejectedDegenerate, 300);  // the filter order is observable
+}
+
 TEST(TriangleCoverage, OnlyPixelsNearAnEdgeTakeTheExactTest) {
   // A generic triangle: most rows have no test run at all (the point of the helper).
   const TriangleCoverage t(0, {3.3, 2.1}, 1, {40.7, 9.9}, 2, {12.2, 44.6}, orient2dSign({3.3, 2.1}, {40.7, 9.9}, {12.2, 44.6}));

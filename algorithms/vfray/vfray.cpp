@@ -90,6 +90,7 @@
 #include <tuple>
 
 #include "../common/cell_topology.h"
+#include "../common/coverage.h"
 #include "../common/face_params.h"
 #include "../common/parallel.h"
 #include "../common/use_set.h"
@@ -279,22 +280,14 @@ void VfRay<Real>::castVisibleFace(Walker<Real>& walker, Lane& lane, const Visibl
   const FaceParams<Real> entry =
       makeFaceParams<Real>(vv[st[0]], vv[st[1]], vv[st[2]], Real(s[st[0]]), Real(s[st[1]]), Real(s[st[2]]));
   const bool tets = mesh.cellType == CellType::Tet;
-  for (int j = r.j0; j <= r.j1; ++j)
-    for (int i = r.i0; i <= r.i1; ++i) {
-      if (!filter(i, j)) continue;
-      const P2 p = Camera::pixelCenter(i, j);
-      // The face is clockwise (visible), so p is inside iff it is right of all three edges:
-      // triangleHit(...) == -1.
-      bool degenerate = false;
-      const bool inside = edgeSideCanonical(t[0], a, t[1], b, p, degenerate) < 0 &&
-                          edgeSideCanonical(t[1], b, t[2], c, p, degenerate) < 0 &&
-                          edgeSideCanonical(t[2], c, t[0], a, p, degenerate) < 0;
-      if (degenerate) ++counters.degenerateEvents;
-      if (!inside) continue;
-      ++pass.entries;
-      const Real zIn = entry.depthAt(p), sIn = entry.scalarAt(p);
-      consume(i, j, tets ? walker.walkTet(cell, t[0], t[1], t[2], zIn, sIn, p) : walker.walkHex(cell, zIn, sIn, p));
-    }
+  // The face is clockwise (visible, orientation -1): the shared coverage makes
+  // triangleHit's decisions, testing only the pixels next to an edge, and asks filter first.
+  TriangleCoverage(t[0], a, t[1], b, t[2], c, -1).forEach(r, counters.degenerateEvents, filter, [&](int i, int j) {
+    const P2 p = Camera::pixelCenter(i, j);
+    ++pass.entries;
+    const Real zIn = entry.depthAt(p), sIn = entry.scalarAt(p);
+    consume(i, j, tets ? walker.walkTet(cell, t[0], t[1], t[2], zIn, sIn, p) : walker.walkHex(cell, zIn, sIn, p));
+  });
   pass.maxComputedFaces = std::max(pass.maxComputedFaces, lane.computedFaces.faces.v.size());
 }
 
