@@ -4,6 +4,9 @@
 //   Render/<algo>/<dataset>/<res>     one frame, with counters ns_per_cell_step (wall),
 //                                     cpu_ns_per_cell_step (process CPU time, steadier on a
 //                                     shared machine), rays_per_second and peak_heap_bytes
+//   Integrator/<kind>/<thin|thick>    the shared integrator alone (integrator_bench.cpp);
+//                                     UMVR_BENCH_DATASETS=builtin:tunnel-16-tet5 skips the
+//                                     datasets' loading when only these are run
 // Datasets: UMVR_BENCH_DATASETS (comma-separated names of datasets/data/<name>.vtk or
 // builtin:NAME), default blunt and spx when built, else builtin:tunnel-16-tet5. Sizes:
 // UMVR_BENCH_SIZES (default 256,512). The reference is left out unless UMVR_BENCH_REFERENCE=1.
@@ -20,6 +23,7 @@
 #include "../../algorithms/common/registry.h"
 #include "../scene.h"
 #include "../timed_frame.h"
+#include "integrator_bench.h"
 
 namespace umvr {
 namespace {
@@ -128,6 +132,7 @@ int main(int argc, char** argv) {
             ->Unit(benchmark::kMillisecond);
     }
   }
+  registerIntegratorBenchmarks();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
