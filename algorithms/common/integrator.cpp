@@ -50,61 +50,74 @@ double dawson(double x) {
 }
 
 // Small a, b: ∫₀¹ exp(-q(u)) du with q = a u + c u², c = (b - a) / 2, expanded in powers of
-// q; |q| <= max(a, b) < 0.05, so terms up to q^9 leave < 1e-17. With the moments
-// M_n = ∫₀¹ q^n du = Σ_k C(n,k) a^k c^(n-k) / (2n - k + 1), Psi = Σ_n (-1)^n M_n / n! is a
-// polynomial in (a, c) whose coefficients are computed once; so are those of 1 - Psi and of
-// Psi - zeta (zeta = exp(-(a + c)) = Σ_n (-1)^n (a + c)^n / n!), which are summed from their
-// own coefficients so that thin segments keep their relative accuracy (both differences
-// would cancel catastrophically in double). Evaluated by Horner's rule: about 55
-// multiply-adds and no division per piece.
-constexpr int kSeriesOrder = 9;
+// q; |q| <= max(a, b) < 0.05. With the moments M_n = ∫₀¹ q^n du = Σ_k C(n,k) a^k c^(n-k) /
+// (2n - k + 1), Psi = Σ_n (-1)^n M_n / n! is a polynomial in (a, c); so are 1 - Psi and
+// Psi - zeta (zeta = exp(-(a + c)) = Σ_n (-1)^n (a + c)^n / n!), the colour weights, summed
+// from their own coefficients so that thin segments keep their relative accuracy (both
+// differences would cancel catastrophically in double). Both weights exceed max(a, b) / 6,
+// so dropping the terms from q^9 on leaves a relative error below 6 · 0.05^8 / 9! = 6.5e-17.
+// The coefficients are compile-time constants, stored in pairs (1 - Psi, Psi - zeta) and
+// evaluated together by Horner's rule, fully unrolled: 44 two-wide multiply-adds, no
+// division, no call.
+constexpr int kSeriesOrder = 8;
+constexpr int kSeriesTerms = (kSeriesOrder + 1) * (kSeriesOrder + 2) / 2;
+
+// Both weights' coefficients, in the order Horner's rule reads them: for k = order..0 (the
+// power of a), j = order - k..0 (the power of c).
 struct SeriesCoefficients {
-  double psi[kSeriesOrder + 1][kSeriesOrder + 1];    // [k][j]: coefficient of a^k c^j
-  double front[kSeriesOrder + 1][kSeriesOrder + 1];  // 1 - Psi
-  double back[kSeriesOrder + 1][kSeriesOrder + 1];   // Psi - zeta
+  WeightPair t[kSeriesTerms];
 };
 
-SeriesCoefficients makeSeriesCoefficients() {
-  SeriesCoefficients s{};
-  double fact = 1.0;  // (-1)^n / n!
-  for (int n = 0; n <= kSeriesOrder; ++n) {
-    if (n > 0) fact *= -1.0 / n;
+constexpr SeriesCoefficients makeSeriesCoefficients() {
+  double front[kSeriesOrder + 1][kSeriesOrder + 1] = {};  // [k][j]: coefficient of a^k c^j in 1 - Psi
+  double back[kSeriesOrder + 1][kSeriesOrder + 1] = {};   // in Psi - zeta
+  double fact = 1.0;                                      // (-1)^n / n!
+  for (int n = 1; n <= kSeriesOrder; ++n) {
+    fact *= -1.0 / n;
     double binom = 1.0;  // C(n, k)
     for (int k = 0; k <= n; ++k) {
       const int j = n - k, d = 2 * n - k + 1;
       const double w = fact * binom;
-      s.psi[k][j] = w / d;
-      if (n > 0) {
-        s.front[k][j] = -w / d;
-        s.back[k][j] = -w * (d - 1) / d;  // w (1 / d - 1)
-      }
+      front[k][j] = -w / d;
+      back[k][j] = -w * (d - 1) / d;  // w (1 / d - 1)
       binom = binom * (n - k) / (k + 1);
     }
   }
+  SeriesCoefficients s{};
+  int i = 0;
+  for (int k = kSeriesOrder; k >= 0; --k)
+    for (int j = kSeriesOrder - k; j >= 0; --j) s.t[i++] = WeightPair{front[k][j], back[k][j]};
   return s;
 }
 
-const SeriesCoefficients kSeries = makeSeriesCoefficients();
+constexpr SeriesCoefficients kSeries = makeSeriesCoefficients();
 
-// Σ_k a^k Σ_j t[k][j] c^j, both sums by Horner's rule.
-inline double seriesValue(const double (&t)[kSeriesOrder + 1][kSeriesOrder + 1], double a, double c) {
-  double sum = 0.0;
+}  // namespace
+
+WeightPair seriesWeights(double a, double c) {
+  const WeightPair va = {a, a}, vc = {c, c};
+  WeightPair sum = {0.0, 0.0};
+  int i = 0;
+#pragma GCC unroll 16
   for (int k = kSeriesOrder; k >= 0; --k) {
-    double q = 0.0;
-    for (int j = kSeriesOrder - k; j >= 0; --j) q = q * c + t[k][j];
-    sum = sum * a + q;
+    WeightPair q = {0.0, 0.0};
+#pragma GCC unroll 16
+    for (int j = kSeriesOrder - k; j >= 0; --j) q = q * vc + kSeries.t[i++];
+    sum = sum * va + q;
   }
   return sum;
 }
 
-double psiSeries(double a, double b) { return seriesValue(kSeries.psi, a, 0.5 * (b - a)); }
+namespace {
+
+double psiSeries(double a, double b) { return 1.0 - seriesWeights(a, 0.5 * (b - a))[0]; }
 
 }  // namespace
 
 double psiExact(double a, double b) {
   if (a < 0) a = 0;
   if (b < 0) b = 0;
-  if (a + b < 0.05) return psiSeries(a, b);
+  if (a + b < kSeriesDepth) return psiSeries(a, b);
   const double zeta = std::exp(-0.5 * (a + b));
   if (a == b) return -std::expm1(-a) / a;
   if (b > a) {
@@ -169,16 +182,9 @@ Integrator::Integrator(IntegratorKind kind, TransferFunction tf, bool earlyTermi
   }
 }
 
-void Integrator::exactWeights(double ta, double tb, double zeta, double& wf, double& wb) {
-  if (ta + tb < 0.05) {
-    const double c = 0.5 * (tb - ta);
-    wf = seriesValue(kSeries.front, ta, c);
-    wb = seriesValue(kSeries.back, ta, c);
-    return;
-  }
+WeightPair closedFormWeights(double ta, double tb, double zeta) {
   const double ps = psiExact(ta, tb);
-  wf = 1.0 - ps;
-  wb = ps - zeta;
+  return WeightPair{1.0 - ps, ps - zeta};
 }
 
 }  // namespace umvr

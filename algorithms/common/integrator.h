@@ -43,6 +43,16 @@ struct Rgba {
 // Psi(a, b) = ∫₀¹ exp(-a u - (b - a) u² / 2) du with a = tau_f D, b = tau_b D (both >= 0).
 double psiExact(double a, double b);
 
+// `exact`'s colour weights of a piece, (1 - Psi, Psi - zeta) with zeta = exp(-(a + b) / 2): a
+// vector of two doubles (GCC's and Clang's vector extension; plain SSE2 on x86-64), so that
+// both are computed together.
+using WeightPair = double __attribute__((vector_size(16)));
+// For a + b < kSeriesDepth: a polynomial in (a, c = (b - a) / 2), no division, no call.
+inline constexpr double kSeriesDepth = 0.05;
+WeightPair seriesWeights(double a, double c);
+// Otherwise, from psiExact and the caller's zeta.
+WeightPair closedFormWeights(double a, double b, double zeta);
+
 // Colour factor and alpha of one linear piece, for tests and tables.
 struct PieceResult {
   double r, g, b, alpha;
@@ -152,8 +162,6 @@ class Integrator {
     return {p.r, p.g, p.b, p.tau};
   }
   double psiTable(double a, double b) const;
-  // `exact`'s colour weights 1 - Psi and Psi - zeta (zeta = exp(-(ta + tb) / 2)).
-  static void exactWeights(double ta, double tb, double zeta, double& wf, double& wb);
   void compositePiece(double length, const TfSample& f, const TfSample& b, Rgba& px) const {
     const PieceResult p = piece(length, f, b);
     const double t = 1.0 - px.a;
@@ -195,8 +203,17 @@ inline PieceResult Integrator::piece(double D, const TfSample& f, const TfSample
   const double ta = f.tau * D, tb = b.tau * D;
   double alpha, wf, wb;
   if (kind_ == IntegratorKind::Exact) {
-    alpha = -std::expm1(-0.5 * (ta + tb));
-    exactWeights(ta, tb, 1.0 - alpha, wf, wb);
+    // Thin pieces (nearly all of them): alpha = 1 - zeta is the sum of the two weights, both
+    // positive, so it keeps their relative accuracy without an expm1 call.
+    WeightPair w;
+    if (ta + tb < kSeriesDepth) {
+      w = seriesWeights(ta, 0.5 * (tb - ta));
+      alpha = w[0] + w[1];
+    } else {
+      alpha = -std::expm1(-0.5 * (ta + tb));
+      w = closedFormWeights(ta, tb, 1.0 - alpha);
+    }
+    wf = w[0], wb = w[1];
   } else {
     // The tables' error (>= 1.15e-5) dwarfs that of 1 - exp(x) against -expm1(x), which is
     // at most 1.2e-16 absolute (measured in integrator_test.cpp): exp is the cheaper call.

@@ -38,12 +38,12 @@ long double gk15(const std::function<long double(long double)>& f, long double a
 }
 
 long double integrate(const std::function<long double(long double)>& f, long double a, long double b, long double tol,
-                      int depth = 0) {
+                      int depth = 0, int maxDepth = 40) {
   long double err;
   const long double whole = gk15(f, a, b, err);
-  if (err <= tol || depth > 40) return whole;
+  if (err <= tol || depth > maxDepth) return whole;
   const long double m = (a + b) / 2;
-  return integrate(f, a, m, tol / 2, depth + 1) + integrate(f, m, b, tol / 2, depth + 1);
+  return integrate(f, a, m, tol / 2, depth + 1, maxDepth) + integrate(f, m, b, tol / 2, depth + 1, maxDepth);
 }
 
 long double psiQuadrature(long double a, long double b) {
@@ -68,7 +68,7 @@ TEST(Psi, ClosedFormMatchesQuadratureOverOpticalDepths) {
     const long double q = psiQuadrature(a, b);
     const double rel = double(std::fabs(exact - q) / q);
     worst = std::max(worst, rel);
-    ASSERT_LE(rel, 1e-9) << "a=" << a << " b=" << b << " psi=" << exact << " quadrature=" << double(q);
+    ASSERT_LE(rel, 1e-12) << "a=" << a << " b=" << b << " psi=" << exact << " quadrature=" << double(q);
   }
   RecordProperty("worstRelativeError", std::to_string(worst));
   std::printf("psiExact worst relative error over 3000 segments: %.3g\n", worst);
@@ -100,6 +100,140 @@ TEST(Integrator, ExactPieceMatchesQuadrature) {
     const long double alpha = -std::expm1((long double)(-(f.tau + b.tau) / 2 * D));
     ASSERT_LE(std::fabs(p.alpha - alpha), 1e-12 * alpha + 1e-300);
   }
+}
+
+// The two colour weights themselves, 1 - Psi and Psi - zeta, against quadrature of integrands
+// that do not cancel (-expm1(-q) and zeta expm1(q(1) - q)): thin pieces are nearly all of a
+// frame's, and there Psi's own relative error (Psi near 1) says nothing about the weights.
+// Depths from 1e-12 to 1e3, crowded on both sides of the series' limit a + b = kSeriesDepth.
+TEST(Integrator, ExactWeightsMatchQuadrature) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> share(0, 1), near(0.9, 1.1);
+  double worst = 0;
+  for (int n = 0; n < 3000; ++n) {
+    double a, b;
+    if (n % 3 == 0) {  // a + b within 10 % of the series' limit, any split
+      const double sum = kSeriesDepth * near(rng), x = share(rng);
+      a = sum * x, b = sum * (1 - x);
+    } else {
+      a = logUniform(rng, 1e-12, 1e3), b = logUniform(rng, 1e-12, 1e3);
+    }
+    if (n % 7 == 0) b = a;  // constant tau
+    if (n % 11 == 0) a = 0;
+    const long double la = a, lb = b, zeta = std::exp(-(la + lb) / 2);
+    auto q = [=](long double u) { return la * u + (lb - la) * u * u / 2; };
+    auto front = [=](long double u) { return -std::expm1(-q(u)); };
+    auto back = [=](long double u) { return zeta * std::expm1(q(1) - q(u)); };
+    long double wf = integrate(front, 0, 1, 1e-6L), wb = integrate(back, 0, 1, 1e-6L);
+    wf = integrate(front, 0, 1, wf * 1e-16L, 0, 16), wb = integrate(back, 0, 1, wb * 1e-16L, 0, 16);
+    const WeightPair w = a + b < kSeriesDepth ? seriesWeights(a, (b - a) / 2) : closedFormWeights(a, b, double(zeta));
+    const double rel = double(std::max(std::fabs(w[0] - wf) / wf, std::fabs(w[1] - wb) / wb));
+    worst = std::max(worst, rel);
+    ASSERT_LE(rel, 1e-10) << "a=" << a << " b=" << b << " weights " << w[0] << ", " << w[1];
+  }
+  std::printf("exact weights: worst relative error over 3000 pieces %.3g\n", worst);
+}
+
+// Whole segments through hard transfer functions, composited, against an independent
+// reference: the test splits each segment at the control points itself and integrates each
+// piece's colour by quadrature in long double. Steep ramps (tau from 0 to 1e3 within 1e-6 of
+// the scalar), jumps (two points at one scalar), 500 random points, and zero-length
+// segments (which must change nothing).
+struct ReferencePixel {
+  long double r = 0, g = 0, b = 0, a = 0;
+};
+
+void referenceSegment(const std::vector<TfPoint>& P, double D, double sf, double sb, ReferencePixel& px) {
+  if (!(D > 0)) return;
+  // Ray parameters t in [0, 1] where the scalar crosses a control point, in ray order.
+  std::vector<long double> cuts = {0.0L};
+  for (const TfPoint& p : P)
+    if (std::min(sf, sb) < p.s && p.s < std::max(sf, sb)) cuts.push_back((p.s - (long double)sf) / (sb - sf));
+  cuts.push_back(1.0L);
+  std::sort(cuts.begin(), cuts.end());
+  auto value = [&](long double s) {  // the function on the open interval around s
+    if (s <= P.front().s) return P.front();
+    if (s >= P.back().s) return P.back();
+    std::size_t k = 0;
+    while (P[k + 1].s <= s) ++k;
+    const TfPoint &lo = P[k], &hi = P[k + 1];
+    const long double w = (s - lo.s) / (hi.s - lo.s);
+    return TfPoint{double(s), double(lo.r + w * (hi.r - lo.r)), double(lo.g + w * (hi.g - lo.g)),
+                   double(lo.b + w * (hi.b - lo.b)), double(lo.tau + w * (hi.tau - lo.tau))};
+  };
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const long double L = D * (cuts[i + 1] - cuts[i]);
+    if (!(L > 0)) continue;
+    // The piece's end values are the limits from inside it: evaluate just inside each end
+    // of the interval that holds its midpoint, by linearity from two interior samples.
+    const long double t0 = cuts[i], t1 = cuts[i + 1];
+    auto s = [&](long double t) { return sf + (sb - (long double)sf) * t; };
+    const TfPoint m0 = value(s(t0 + (t1 - t0) / 4)), m1 = value(s(t0 + 3 * (t1 - t0) / 4));
+    auto at = [&](double TfPoint::*field, long double u) {  // u in [0, 1] along the piece
+      return m0.*field + (m1.*field - m0.*field) * (u - 0.25L) * 2;
+    };
+    auto optical = [&](long double u) {  // ∫₀ᵘ tau
+      const long double tf = at(&TfPoint::tau, 0), tb = at(&TfPoint::tau, 1);
+      return L * (tf * u + (tb - tf) * u * u / 2);
+    };
+    const long double alpha = -std::expm1(-optical(1));
+    long double colour[3];
+    double TfPoint::*fields[3] = {&TfPoint::r, &TfPoint::g, &TfPoint::b};
+    for (int c = 0; c < 3; ++c) {
+      auto f = [&](long double u) { return L * at(&TfPoint::tau, u) * at(fields[c], u) * std::exp(-optical(u)); };
+      const long double approx = integrate(f, 0, 1, 1e-6L);
+      colour[c] = integrate(f, 0, 1, std::fabs(approx) * 1e-15L + 1e-300L, 0, 20);
+    }
+    const long double t = 1 - px.a;
+    px.r += t * colour[0], px.g += t * colour[1], px.b += t * colour[2], px.a += t * alpha;
+  }
+}
+
+TEST(Integrator, ExactSegmentsMatchQuadratureOnHardTransferFunctions) {
+  std::vector<std::vector<TfPoint>> functions = {
+      // a steep ramp: tau 0 -> 1e3 between 0.5 and 0.5 + 1e-6
+      {{0, 0.2, 0.4, 0.9, 0}, {0.5, 0.2, 0.4, 0.9, 0}, {0.500001, 1, 0.3, 0.1, 1000}, {1, 0.9, 0.9, 0.1, 1000}},
+      // jumps: two points at one scalar, a thin opaque shell
+      {{0, 1, 0, 0, 0.1}, {0.3, 1, 0, 0, 0.1}, {0.3, 0, 1, 0, 50}, {0.31, 0, 1, 0, 50}, {0.31, 0, 0, 1, 0.01},
+       {1, 0, 0, 1, 0.01}},
+  };
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<TfPoint> many;  // 500 random points
+  for (int i = 0; i < 500; ++i) many.push_back({u(rng), u(rng), u(rng), u(rng), logUniform(rng, 1e-6, 200)});
+  std::sort(many.begin(), many.end(), [](const TfPoint& x, const TfPoint& y) { return x.s < y.s; });
+  functions.push_back(many);
+  std::uniform_real_distribution<double> scalar(-0.1, 1.1), move(-0.02, 0.02);
+  double worst = 0;
+  for (const auto& points : functions) {
+    const Integrator integ(IntegratorKind::Exact, TransferFunction(points));
+    for (int ray = 0; ray < 40; ++ray) {
+      Rgba px;
+      SegmentCarry carry;
+      ReferencePixel ref;
+      double s = scalar(rng);
+      for (int step = 0; step < 30; ++step) {
+        const double next = step % 5 == 0 ? scalar(rng) : s + move(rng);
+        // Lengths from 1e-9 to 1: optical depths from 1e-15 to 1e3; every 7th zero.
+        const double D = step % 7 == 0 ? 0.0 : logUniform(rng, 1e-9, 1.0);
+        const Rgba before = px;
+        integ.segment(D, s, next, px, carry);
+        referenceSegment(points, D, s, next, ref);
+        if (D == 0) {
+          ASSERT_EQ(px.r, before.r);
+          ASSERT_EQ(px.a, before.a);
+        }
+        s = next;
+      }
+      const double err[4] = {double(std::fabs(px.r - ref.r) / (ref.r + 1e-300L)),
+                             double(std::fabs(px.g - ref.g) / (ref.g + 1e-300L)),
+                             double(std::fabs(px.b - ref.b) / (ref.b + 1e-300L)),
+                             double(std::fabs(px.a - ref.a) / (ref.a + 1e-300L))};
+      for (double e : err) worst = std::max(worst, e);
+      ASSERT_LE(*std::max_element(err, err + 4), 1e-9) << "function " << &points - &functions[0] << " ray " << ray;
+    }
+  }
+  std::printf("exact segments on hard transfer functions: worst relative error %.3g\n", worst);
 }
 
 // The bounds written in integrator.h, re-measured: max abs error of a piece's colour and
