@@ -7,10 +7,11 @@
 // against `exact`, over 200,000 random pieces with D·tau in [0, 50] and colours in [0, 1];
 // integrator_test.cpp re-measures these and fails if they are exceeded):
 //   exact     closed-form Psi in double (erfcx for b > a, Dawson for b < a, and when
-//             a + b < 0.05 the power series as a polynomial with precomputed coefficients,
-//             by Horner's rule): relative error against adaptive Gauss–Kronrod quadrature
-//             over 3000 segments with optical depths 1e-9..1e3 printed by integrator_test
-//             (bound tested: 1e-9)
+//             a + b < 0.05, nearly every piece of a frame, the two colour weights as one
+//             order-8 polynomial by Horner's rule): relative error against adaptive
+//             Gauss–Kronrod quadrature, printed by integrator_test, of Psi 1.9e-13 (bound
+//             tested 1e-12), of the weights 1.5e-12 (1e-10), of whole segments through
+//             steep ramps, jumps and 500 points 6.9e-11 (1e-9); algorithms/common/README.md
 //   psi1024   1024² float table of Psi over gamma = x/(1+x), bilinear, alpha = 1 - exp(-x)
 //             (within 1.2e-16 of -expm1, tested): 1.15e-5
 //   psi512    512² table: 4.7e-5
@@ -111,7 +112,7 @@ class Integrator {
   int segment(double length, double sFront, double sBack, Rgba& px, SegmentCarry& carry, Count& count) const;
 
   // One linear piece with front/back samples (inline: every segment composites at least one).
-  PieceResult piece(double length, const TfSample& f, const TfSample& b) const;
+  [[gnu::always_inline]] PieceResult piece(double length, const TfSample& f, const TfSample& b) const;
 
  private:
   // Transfer-function interval k spans [points[k].s, points[k+1].s); -1 and n-1 are the
@@ -162,7 +163,9 @@ class Integrator {
     return {p.r, p.g, p.b, p.tau};
   }
   double psiTable(double a, double b) const;
-  void compositePiece(double length, const TfSample& f, const TfSample& b, Rgba& px) const {
+  // Forced inline, with `piece`: left to itself GCC kept one of them out of line, a call,
+  // register saves and a result through memory on every piece.
+  [[gnu::always_inline]] void compositePiece(double length, const TfSample& f, const TfSample& b, Rgba& px) const {
     const PieceResult p = piece(length, f, b);
     const double t = 1.0 - px.a;
     px.r += t * p.r;
@@ -195,7 +198,7 @@ inline double Integrator::psiTable(double a, double b) const {
   return (1 - fb) * ((1 - fa) * row0[0] + fa * row0[1]) + fb * ((1 - fa) * row1[0] + fa * row1[1]);
 }
 
-inline PieceResult Integrator::piece(double D, const TfSample& f, const TfSample& b) const {
+[[gnu::always_inline]] inline PieceResult Integrator::piece(double D, const TfSample& f, const TfSample& b) const {
   if (kind_ == IntegratorKind::Average || kind_ == IntegratorKind::Midpoint) {
     const double alpha = -std::expm1(-D * 0.5 * (f.tau + b.tau));
     return {0.5 * (f.r + b.r) * alpha, 0.5 * (f.g + b.g) * alpha, 0.5 * (f.b + b.b) * alpha, alpha};
