@@ -405,20 +405,16 @@ std::vector<MatrixCell> expandCells(const MatrixConfig& c, const std::string& ra
       for (const auto& algo : c.cachegrindAlgorithms.empty() ? c.algorithms : c.cachegrindAlgorithms)
         add(di, algo, size, {}, true);
   };
-  auto hasSize = [](const std::vector<std::string>& sizes, const std::string& s) {
-    return std::find(sizes.begin(), sizes.end(), s) != sizes.end();
-  };
-  for (const auto& size : c.sizes) {
+  for (const auto& size : c.sizes)
     for (std::size_t di = 0; di < c.datasets.size(); ++di)
       for (const auto& algo : c.algorithms) {
         std::vector<std::vector<std::string>> sets = {{}};
         if (c.optionSets.contains(algo)) sets = c.optionSets[algo].get<std::vector<std::vector<std::string>>>();
         for (const auto& o : sets) add(di, algo, size, o, false);
       }
-    if (hasSize(c.cachegrindSizes, size)) addCachegrind(size);
-  }
-  for (const auto& size : c.cachegrindSizes)
-    if (!hasSize(c.sizes, size)) addCachegrind(size);
+  // Last: their instruction and miss counts do not change with the machine's load, so they
+  // can run when it is shared, and they take hours under valgrind.
+  for (const auto& size : c.cachegrindSizes) addCachegrind(size);
   return cells;
 }
 

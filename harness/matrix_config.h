@@ -53,8 +53,8 @@ struct MatrixConfig {
 // datasets/data/<name>.{vtk,off}. Throws InputError naming the file and key.
 MatrixConfig loadMatrixConfig(const std::string& path, const std::string& manifestPath);
 
-// Every cell, in run order (size, dataset, algorithm, options; a size's cachegrind cells after
-// it), so that an interrupted matrix has whole rows of the smaller images; paths under `rawDir`.
+// Every cell, in run order (size, dataset, algorithm, options; the cachegrind cells last), so
+// that an interrupted matrix has whole rows of the smaller images; paths under `rawDir`.
 std::vector<MatrixCell> expandCells(const MatrixConfig& config, const std::string& rawDir);
 
 // results/raw/<config>/_baseline/<dataset>.json

@@ -184,8 +184,8 @@ TEST_F(HarnessTest, CellsThatCannotEndInTheTimeLimitAreSkippedWithTheReason) {
       << skipped["reason"];
 }
 
-// Cells run size by size (every dataset's 512^2 before any 1024^2), a size's cachegrind cells
-// after it, and repeatBySize sets the repeats of the big images.
+// Cells run size by size (every dataset's 512^2 before any 1024^2), the cachegrind cells last
+// (their counts do not depend on the load), and repeatBySize sets the repeats of the big images.
 TEST_F(HarnessTest, CellsRunSizeBySizeWithTheirRepeats) {
   const std::string config = writeConfig({{"name", "order"},
                                           {"algorithms", {"reference", "vfray"}},
@@ -201,8 +201,9 @@ TEST_F(HarnessTest, CellsRunSizeBySizeWithTheirRepeats) {
   for (const MatrixCell& cell : expandCells(loadMatrixConfig(config, ""), path("raw")))
     keys.push_back(cell.key), repeats.push_back(cell.run.repeat);
   const std::vector<std::string> expected = {
-      "reference/a/8", "vfray/a/8", "reference/b/8", "vfray/b/8", "vfray/a/8-cachegrind", "vfray/b/8-cachegrind",
-      "reference/a/16", "vfray/a/16", "reference/b/16", "vfray/b/16", "vfray/a/4-cachegrind", "vfray/b/4-cachegrind"};
+      "reference/a/8", "vfray/a/8", "reference/b/8", "vfray/b/8", "reference/a/16", "vfray/a/16",
+      "reference/b/16", "vfray/b/16", "vfray/a/8-cachegrind", "vfray/b/8-cachegrind", "vfray/a/4-cachegrind",
+      "vfray/b/4-cachegrind"};
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(repeats, (std::vector<int>{3, 3, 3, 3, 1, 1, 1, 1, 1, 1, 1, 1}));
 }
