@@ -68,6 +68,15 @@ json readResult(const std::string& path) {
   }
 }
 
+// The render seconds of all of a result's frames (-1 when it has none).
+double renderTotal(const json& result) {
+  if (!result.contains("renderSeconds") || !result["renderSeconds"].contains("all")) return -1;
+  double sum = 0;
+  for (const json& s : result["renderSeconds"]["all"])
+    if (s.is_number()) sum += s.get<double>();
+  return sum;
+}
+
 // Why `cell` cannot end in the time limit, by the cells of its algorithm and dataset done
 // before it ("" when nothing says so): a smaller image timed out, or its time scaled to this
 // image exceeds the limit. Such a cell is recorded as skipped with this reason, and a rerun
@@ -82,7 +91,7 @@ std::string overTimeLimit(const MatrixConfig& c, const MatrixCell& cell, const M
   }
   const double seconds = eta.estimateFromSmaller(e);
   if (seconds > c.timeLimitSeconds)
-    return "estimated " + std::to_string(long(seconds)) + " s (this algorithm and dataset's largest smaller image, scaled by pixels and frames) exceeds the time limit of " + limit;
+    return "estimated " + std::to_string(long(seconds)) + " s (the render time of this algorithm and dataset's largest smaller image scaled by pixels and frames, plus its loading and preprocessing) exceeds the time limit of " + limit;
   return "";
 }
 
@@ -237,7 +246,7 @@ int runMatrix(const MatrixArgs& a) {
   auto learn = [&](const MatrixCell& cell, const json& result) {
     if (!result.is_object() || !result.contains("child")) return;
     const EtaCell e = etaCellOf(cell);
-    if (result.value("status", "") == "ok") eta.done(e, result["child"].value("wallSeconds", 0.0));
+    if (result.value("status", "") == "ok") eta.done(e, result["child"].value("wallSeconds", 0.0), renderTotal(result));
     if (result["child"].value("timedOut", false)) {
       double& p = timedOutPixels.try_emplace(e.algorithm + "|" + e.group, e.pixels).first->second;
       p = std::min(p, e.pixels);
@@ -364,7 +373,8 @@ int runMatrix(const MatrixArgs& a) {
     }
     if (cell->run.counters == "cachegrind") rss["note"] = "includes valgrind's own memory; not for memory tables";
     if (!record(cell->resultPath, o.result)) break;
-    eta.done(etaCellOf(*cell), std::chrono::duration<double>(Clock::now() - cellStart).count());
+    eta.done(etaCellOf(*cell), std::chrono::duration<double>(Clock::now() - cellStart).count(),
+             o.ok ? renderTotal(o.result) : -1);
     if (o.result.contains("child") && o.result["child"].value("timedOut", false)) learn(*cell, o.result);
     if (o.interrupted) {
       report(cell->key + ": INTERRUPTED (recorded; a rerun runs it again)");

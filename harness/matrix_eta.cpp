@@ -2,6 +2,8 @@
 
 #include "matrix_config.h"
 
+#include <algorithm>
+
 namespace umvr {
 
 EtaCell etaCellOf(const MatrixCell& cell) {
@@ -11,7 +13,9 @@ EtaCell etaCellOf(const MatrixCell& cell) {
           double(cell.run.repeat)};
 }
 
-void MatrixEta::done(const EtaCell& cell, double seconds) { done_.push_back({cell, seconds}); }
+void MatrixEta::done(const EtaCell& cell, double seconds, double renderSeconds) {
+  done_.push_back({cell, seconds, renderSeconds});
+}
 
 double MatrixEta::estimateSeconds(const EtaCell& cell) const {
   // Seconds per pixel of the done cells that match, from the most similar level down.
@@ -34,7 +38,8 @@ double MatrixEta::estimateFromSmaller(const EtaCell& cell) const {
         (!largest || d.cell.pixels > largest->cell.pixels))
       largest = &d;
   if (!largest) return -1;
-  return largest->seconds / (largest->cell.pixels * largest->cell.frames) * cell.pixels * cell.frames;
+  const double render = largest->renderSeconds >= 0 ? std::min(largest->renderSeconds, largest->seconds) : largest->seconds;
+  return largest->seconds - render + render / (largest->cell.pixels * largest->cell.frames) * cell.pixels * cell.frames;
 }
 
 double MatrixEta::remainingSeconds(const std::vector<EtaCell>& left) const {

@@ -20,12 +20,14 @@ EtaCell etaCellOf(const MatrixCell& cell);
 
 class MatrixEta {
  public:
-  void done(const EtaCell& cell, double seconds);
+  // A cell done in `seconds`, of which `renderSeconds` (all its frames; negative when not
+  // known) grow with the image and the rest (loading, preprocessing) does not.
+  void done(const EtaCell& cell, double seconds, double renderSeconds = -1);
   // Estimated seconds of one cell; negative while nothing comparable is done.
   double estimateSeconds(const EtaCell& cell) const;
-  // Seconds of `cell` from the largest done cell of its own algorithm and group alone (a
-  // bigger image of the same run), scaled by pixels and frames; negative when there is none.
-  // Linear in pixels: it underestimates what grows faster (ZSweep's lists).
+  // Seconds of `cell` from the largest smaller done cell of its own algorithm and group: its
+  // render time scaled by pixels and frames, plus the rest as it was; negative when there is
+  // none. Linear in pixels: it underestimates what grows faster (ZSweep's lists).
   double estimateFromSmaller(const EtaCell& cell) const;
   // Sum over `left`; negative when any cell has no estimate.
   double remainingSeconds(const std::vector<EtaCell>& left) const;
@@ -34,6 +36,7 @@ class MatrixEta {
   struct Done {
     EtaCell cell;
     double seconds;
+    double renderSeconds;
   };
   std::vector<Done> done_;
 };

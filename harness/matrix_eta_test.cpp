@@ -48,6 +48,9 @@ TEST(MatrixEta, EstimatesFromTheLargestSmallerCellOfTheSameAlgorithmAndGroup) {
   EXPECT_DOUBLE_EQ(eta.estimateFromSmaller({"zsweep", "spx", 2048.0 * 2048, 1}), 240.0);
   EXPECT_LT(eta.estimateFromSmaller({"zsweep", "spx", 512.0 * 512}), 0) << "nothing smaller";
   EXPECT_LT(eta.estimateFromSmaller({"meray", "spx", 2048.0 * 2048}), 0);
+  // With its render time known, only that part grows: 2 s of loading stay 2 s.
+  eta.done({"bunyk", "spx", 512.0 * 512, 1}, 3.0, 1.0);
+  EXPECT_DOUBLE_EQ(eta.estimateFromSmaller({"bunyk", "spx", 1024.0 * 1024, 2}), 2.0 + 8.0);
 }
 
 }  // namespace
