@@ -10,9 +10,9 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <map>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <optional>
 #include <cstdio>
 #include <filesystem>

@@ -18,7 +18,7 @@ void MatrixEta::done(const EtaCell& cell, double seconds, double renderSeconds) 
 }
 
 double MatrixEta::estimateSeconds(const EtaCell& cell) const {
-  // Seconds per pixel of the done cells that match, from the most similar level down.
+  // Seconds per pixel and frame of the done cells that match, from the most similar level down.
   for (int level = 0; level < 4; ++level) {
     double seconds = 0, work = 0;
     for (const Done& d : done_) {

@@ -77,9 +77,10 @@ class PerThread {
 inline int threadsFor(int pieces, int threads) { return std::max(1, std::min(threads, pieces)); }
 
 // Pieces of one frame handed out one at a time to the processes rendering it together (MPI
-// ranks): a process whose pieces were cheap takes more, so ranks balance as threads do
-// (a static interleave of 16 tiles left one of two ranks idle for a third of the frame on
-// SPX). next() may be called from several threads at once.
+// ranks): a process whose pieces were cheap, or whose core is faster, takes more, so ranks
+// finish together as threads do (a static interleave splits the work evenly, not the time:
+// Bunyk on SPX 1024², two ranks with the queue did 42.4M and 33.4M cell steps and finished 2 ms
+// apart). next() may be called from several threads at once.
 class PieceQueue {
  public:
   virtual ~PieceQueue() = default;
