@@ -158,8 +158,10 @@ TEST(VfRay, FaceOptionsGiveTheSameImage) {
         EXPECT_EQ(faces->peakBytes, ring * std::size_t(threads)) << what;
         EXPECT_EQ(faces->lifetime, Lifetime::PerFrame) << what;
         if (opts[0] == "keepFaces=1") continue;  // smaller than one visible face's set: creates more
-        EXPECT_LE(s1.facesCreated, s0.facesCreated) << what;
+        // Face counts compare on one thread only: threads share faceSlots, and a slot another
+        // thread took over makes a face be created again, as often as the schedule decides.
         if (threads == 1) {
+          EXPECT_LE(s1.facesCreated, s0.facesCreated) << what;
           // Every face the frame needs fits: each is created exactly once.
           std::uint64_t distinct = 0;
           for (const std::uint64_t h : s1.faceCreationHistogram) distinct += h;
