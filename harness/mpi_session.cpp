@@ -51,13 +51,16 @@ MpiSession::MpiSession(std::unique_ptr<Api> api, int rank, int size, bool queue)
 
 void MpiSession::start(int pieces) {
   pieces_ = pieces;
+  piecesClaimed_ = 0;
   api_->queueStart();
 }
 
 int MpiSession::next() {
   const std::lock_guard<std::mutex> lock(claim_);
   const int k = api_->queueNext();
-  return k < pieces_ ? k : -1;
+  if (k >= pieces_) return -1;
+  ++piecesClaimed_;
+  return k;
 }
 
 MpiSession::~MpiSession() { api_->finalize(); }

@@ -29,6 +29,11 @@ class MpiSession : public PieceQueue {
   // This rank's share of every frame: the pieces it claims from the ranks' common queue,
   // or, where MPI cannot serve the renderer's threads, the interleaved static share.
   FrameShare share() { return {rank_, size_, queue_ ? this : nullptr}; }
+  // How the ranks split a frame ("queue" or "interleave"), the pieces the last frame was
+  // cut into, and how many of them this rank claimed: what shows that the queue was used.
+  const char* shareMode() const { return queue_ ? "queue" : "interleave"; }
+  int framePieces() const { return pieces_; }
+  std::uint64_t piecesClaimed() const { return piecesClaimed_; }
 
   void start(int pieces) override;
   int next() override;
@@ -48,6 +53,7 @@ class MpiSession : public PieceQueue {
   bool queue_ = false;
   std::mutex claim_;
   int pieces_ = 0;
+  std::uint64_t piecesClaimed_ = 0;
 };
 
 // Whether the environment says an MPI launcher started this process (Open MPI, PMI, PMIx).

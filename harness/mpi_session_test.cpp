@@ -71,14 +71,19 @@ TEST_P(TwoRanks, GiveTheImageOfOneProcess) {
   ASSERT_EQ(b.value("rankCount", 0), 2);
   ASSERT_EQ(b["ranks"].size(), 2u);
   // The ranks claim tiles from one queue, so either may take them all on an image this small;
-  // together they cast every ray once.
-  std::uint64_t rays = 0;
+  // together they claim every piece once and cast every ray once.
+  std::uint64_t rays = 0, claimed = 0;
   for (int r = 0; r < 2; ++r) {
     const nlohmann::json& rank = b["ranks"][std::size_t(r)];
     EXPECT_EQ(rank["rank"], r);
     EXPECT_GT(rank["selfPeakRssBytes"].get<std::uint64_t>(), 0u);
+    EXPECT_EQ(rank["share"], "queue") << algorithm;
+    EXPECT_EQ(rank["framePieces"], b["ranks"][0]["framePieces"]) << algorithm;
     rays += rank["rays"].get<std::uint64_t>();
+    claimed += rank["piecesClaimed"].get<std::uint64_t>();
   }
+  EXPECT_GE(b["ranks"][0]["framePieces"].get<int>(), 1) << algorithm;
+  EXPECT_EQ(claimed, b["ranks"][0]["framePieces"].get<std::uint64_t>()) << algorithm;
   EXPECT_EQ(rays, a["frame"]["rays"].get<std::uint64_t>());
   EXPECT_EQ(b["frame"]["rays"].get<std::uint64_t>(), rays);
   fs::remove_all(dir);

@@ -8,6 +8,9 @@ nlohmann::json rankRecord(const MpiSession& mpi, const nlohmann::json& renderSec
                           const FrameStats& stats) {
   return {{"rank", mpi.rank()},
           {"threads", stats.threads},
+          {"share", mpi.shareMode()},
+          {"framePieces", mpi.framePieces()},
+          {"piecesClaimed", mpi.piecesClaimed()},
           {"renderSeconds", renderSeconds},
           {"selfPeakRssBytes", selfPeakRssBytes()},
           {"heapPeakBytes", memory.peakBytes()},
