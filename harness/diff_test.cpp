@@ -385,5 +385,49 @@ TEST(ScriptsOnResults, TablesShowThePaperBesideOurs) {
   EXPECT_NE(cache.find("near 0%"), std::string::npos) << cache;
 }
 
+// A run that started while the machine was busy is marked in the time tables, with a note that
+// says how to measure it again; the memory table is not marked (load does not change it).
+TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredUnderLoad) {
+  if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  if (!fs::exists(umvrBinary())) GTEST_SKIP() << "umvr not built at " << umvrBinary();
+  const fs::path dir = fs::temp_directory_path() / ("umvr-loaded-tables-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "smoke.json") << R"({"name": "smoke", "algorithms": ["vfray", "meray"], "datasets": [{"name":
+      "cube", "mesh": "builtin:cube-4-tet5"}], "sizes": [16], "repeat": 1, "timeLimitSeconds": 120})";
+  const Result m = runShell(umvrBinary().string() + " matrix " + (dir / "smoke.json").string() + " --raw-dir " +
+                            (dir / "raw").string() + " --manifest " + (dir / "none.json").string());
+  ASSERT_EQ(m.status, 0) << m.output;
+  // The test's own machine may be busy: set both loads.
+  for (const auto& [algorithm, load] : {std::pair{"vfray", 0.5}, std::pair{"meray", 9.0}}) {
+    const fs::path p = dir / "raw" / "smoke" / algorithm / "cube" / "16.json";
+    std::ifstream in(p);
+    nlohmann::json j = nlohmann::json::parse(in);
+    in.close();
+    j["context"]["loadAverage1m"] = load;
+    std::ofstream(p) << j.dump(2);
+  }
+  const Result r = runShell("/usr/bin/python3 " + (sourceDir() / "harness/tables/make_tables.py").string() + " --raw " +
+                            (dir / "raw" / "smoke").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto read = [&](const char* name) {
+    std::ifstream f(dir / "out" / name);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+  };
+  const std::string table2 = read("table2.md"), table3 = read("table3.md");
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  const std::size_t row = table3.find("| cube | 16x16 | ");
+  ASSERT_NE(row, std::string::npos) << table3;
+  const std::string line = table3.substr(row, table3.find('\n', row) - row);
+  EXPECT_EQ(line.find("‡"), line.rfind("‡")) << "only ME-Ray's cell: " << line;
+  EXPECT_NE(line.find("%‡ |"), std::string::npos) << line;
+  EXPECT_NE(table3.find("1 of the runs started at a 1-minute load average above 1.5 (up to 9.0)"), std::string::npos)
+      << table3;
+  EXPECT_NE(table3.find("RERUN_LOADED=1.5"), std::string::npos) << table3;
+  EXPECT_EQ(table2.find("‡"), std::string::npos) << table2;
+}
+
 }  // namespace
 }  // namespace umvr

@@ -41,6 +41,7 @@ struct MatrixArgs {
   bool force = false;
   bool retryFailed = false;
   bool dryRun = false;
+  double rerunLoaded = -1;  // >= 0: rerun ok cells that started at a higher 1-minute load
 };
 
 std::string duration(double seconds) {
@@ -66,6 +67,12 @@ json readResult(const std::string& path) {
   } catch (const json::exception&) {
     return nullptr;
   }
+}
+
+// The 1-minute load average when a result's run started (0 when it has none).
+double startLoad(const json& result) {
+  if (!result.is_object() || !result.contains("context") || !result["context"].is_object()) return 0;
+  return result["context"].value("loadAverage1m", 0.0);
 }
 
 // The render seconds of all of a result's frames (-1 when it has none).
@@ -252,10 +259,16 @@ int runMatrix(const MatrixArgs& a) {
       p = std::min(p, e.pixels);
     }
   };
+  std::size_t loaded = 0;
   for (auto& cell : cells) {
     const std::string status = existingStatus(cell.resultPath);
-    if (status == "ok" || status == "failed") learn(cell, readResult(cell.resultPath));
-    const bool isDone = status == "ok" || (status == "failed" && !a.retryFailed);
+    const json result = status == "ok" || status == "failed" ? readResult(cell.resultPath) : json();
+    learn(cell, result);
+    // Other work on the machine inflates times (simulated cache counts are immune to it).
+    const bool rerunForLoad = status == "ok" && a.rerunLoaded >= 0 && cell.run.counters != "cachegrind" &&
+                              startLoad(result) > a.rerunLoaded;
+    loaded += rerunForLoad && !a.force;
+    const bool isDone = (status == "ok" && !rerunForLoad) || (status == "failed" && !a.retryFailed);
     if (status == "failed" && isDone && !a.force && cell.skipReason.empty()) ++failedEarlier;
     if (!cell.skipReason.empty()) {
       ++skipped;
@@ -275,7 +288,9 @@ int runMatrix(const MatrixArgs& a) {
     }
   }
   std::cerr << "matrix " << c.name << ": " << cells.size() << " cells, " << done << " already done, " << skipped
-            << " skipped, " << todo.size() << " to run\n";
+            << " skipped, " << todo.size() << " to run";
+  if (loaded > 0) std::cerr << " (" << loaded << " of them measured at a load average above " << a.rerunLoaded << ")";
+  std::cerr << "\n";
   if (a.dryRun) {
     for (const MatrixCell* cell : todo) std::cerr << "  " << cell->key << "\n";
     return 0;
@@ -416,6 +431,10 @@ void addMatrixCommand(CLI::App& root, CommandList& commands) {
   app->add_flag("--force", args->force, "Rerun cells that are already done");
   app->add_flag("--retry-failed", args->retryFailed, "Rerun cells recorded as failed");
   app->add_flag("--dry-run", args->dryRun, "List the cells that would run");
+  app->add_option("--rerun-loaded", args->rerunLoaded,
+                  "Rerun done cells whose run started at a 1-minute load average above LOAD (other work on the "
+                  "machine inflated their times; cachegrind cells are kept)")
+      ->check(CLI::NonNegativeNumber);
   commands.emplace_back(app, [args]() { return runMatrix(*args); });
 }
 

@@ -503,6 +503,20 @@ TEST_F(HarnessTest, TinyMatrixWritesEveryFieldAndARerunSkipsDoneCells) {
   const ChildResult forced = matrix(config, {"--force", "--only", cells[0].key});
   ASSERT_TRUE(forced.ok());
   EXPECT_NE(forced.outputTail.find("1 to run"), std::string::npos) << forced.outputTail;
+
+  // A cell measured while the machine was busy runs again; the others stay.
+  ASSERT_GE(cells.size(), 2u);
+  json busy = readJson(cells[1].resultPath);
+  busy["context"]["loadAverage1m"] = 99.0;
+  std::ofstream(cells[1].resultPath) << busy.dump(2);
+  const auto quiet = fs::last_write_time(cells[0].resultPath);
+  const ChildResult reloaded = matrix(config, {"--rerun-loaded", "50"});
+  ASSERT_TRUE(reloaded.ok()) << reloaded.outputTail;
+  EXPECT_NE(reloaded.outputTail.find("1 to run (1 of them measured at a load average above 50)"), std::string::npos)
+      << reloaded.outputTail;
+  EXPECT_LT(readJson(cells[1].resultPath)["context"]["loadAverage1m"].get<double>(), 99.0);
+  EXPECT_EQ(fs::last_write_time(cells[0].resultPath), quiet);
+  EXPECT_FALSE(matrix(config, {"--rerun-loaded", "-1"}).ok());
 }
 
 TEST(PerfCounters, ReportCarriesNumbersOnlyWhenAvailable) {

@@ -57,9 +57,34 @@ def render_cpu_median(j):
     return j["renderCpuSeconds"]["median"] if "renderCpuSeconds" in j else None
 
 
-def ratio_table(runs, value_fn, unit_name, unit_fmt, measure, paper):
+# A run that started while other work held the cores: its times are inflated. The matrix's own
+# previous cell leaves a 1-minute load of about 1 on its own.
+LOADED_ABOVE = 1.5
+LOADED_MARK = "‡"
+
+
+def start_load(j):
+    return j.get("context", {}).get("loadAverage1m", 0.0)
+
+
+def loaded_mark(run):
+    return LOADED_MARK if run and run["status"] == "ok" and start_load(run["json"]) > LOADED_ABOVE else ""
+
+
+def loaded_note(runs):
+    busy = [r for r in runs if loaded_mark(r) and not r["cachegrind"]]
+    if not busy:
+        return []
+    worst = max(start_load(r["json"]) for r in busy)
+    return ["", f"{LOADED_MARK}: {len(busy)} of the runs started at a 1-minute load average above {LOADED_ABOVE:g} "
+            f"(up to {worst:.1f}): other work shared the cores and their times are inflated. "
+            f"`make reproduce-tables RERUN_LOADED={LOADED_ABOVE:g}` measures them again."]
+
+
+def ratio_table(runs, value_fn, unit_name, unit_fmt, measure, paper, mark=lambda run: ""):
     """Rows dataset x size (ours and the paper's); VF-Ray in absolute units, the others as % of
-    VF-Ray, each cell "ours (paper: the paper's)" when the paper has the row."""
+    VF-Ray, each cell "ours (paper: the paper's)" when the paper has the row; mark(run) is
+    appended to a measured cell."""
     idx = index(runs)
     algos = [a for a in ALGORITHMS if any(k[0] == a for k in idx)]
     others = [a for a in algos if a != "vfray"]
@@ -85,7 +110,8 @@ def ratio_table(runs, value_fn, unit_name, unit_fmt, measure, paper):
                 return f"{text} (paper: {fmt(pcell[key])})"
 
             base = idx.get(("vfray", d, s))
-            row = [d, s, beside(cell_text(base, value_fn, unit_fmt) if ran else "not run", "vfray", lambda v: f"{v:g}")]
+            row = [d, s, beside(cell_text(base, value_fn, unit_fmt) + mark(base) if ran else "not run", "vfray",
+                                lambda v: f"{v:g}")]
             bv = value_fn(base["json"]) if base and base["status"] == "ok" else None
             for a in others:
                 r = idx.get((a, d, s))
@@ -98,7 +124,7 @@ def ratio_table(runs, value_fn, unit_name, unit_fmt, measure, paper):
                     text = "—" if v is None else f"{unit_fmt(v)} {unit_name} (no VF-Ray value)"
                 else:
                     v = value_fn(r["json"])
-                    text = "—" if v is None else f"{100.0 * v / bv:.0f}%"
+                    text = "—" if v is None else f"{100.0 * v / bv:.0f}%" + (mark(r) or mark(base))
                 row.append(beside(text, a, lambda v: f"{v:g}%"))
             out.append("| " + " | ".join(row) + " |")
     if table:
@@ -151,9 +177,11 @@ def table3(runs, raw_dir, paper):
     L += ["The wall clock counts the time other processes held the cores; on a shared machine the process CPU "
           "time of the render (all its threads) is the steadier figure, so both are given.", ""]
     L += ["## Render, wall clock (median)", ""] + ratio_table(runs, render_median, "s", lambda v: f"{v:.3f}",
-                                                             "time", paper)
+                                                             "time", paper, loaded_mark)
     L += ["", "## Render, process CPU time (median)", ""] + ratio_table(runs, render_cpu_median, "s",
-                                                                        lambda v: f"{v:.3f}", "time", paper)
+                                                                        lambda v: f"{v:.3f}", "time", paper,
+                                                                        loaded_mark)
+    L += loaded_note(runs)
     L += ["", "## Prepare", ""] + ratio_table(runs, lambda j: j["prepareSeconds"], "s", lambda v: f"{v:.3f}",
                                               None, None)
     return L + failures(runs)
