@@ -141,6 +141,30 @@ TEST_P(EveryAlgorithm, ImageIsTheSameForEveryThreadCount) {
   }
 }
 
+// The double-precision ray casters make the same exact, perturbed decisions, so they cross the
+// same cells, and each walks every (pixel, entry) once: VF-Ray's re-entered pixels, ME-Ray's
+// and EME-Ray's entry lists take no second walk. A cell step more is work one of them
+// repeats (VF-Ray's earlier re-entry handling walked such pixels twice).
+TEST(RayCasters, WalkTheSameCellsOnceOnEveryHardScene) {
+  for (const HardScene& scene : hardScenes(33)) {
+    const Integrator integrator(IntegratorKind::Psi1024, scene.tf);
+    std::uint64_t steps[3] = {};
+    const char* casters[3] = {"vfray", "meray", "emeray"};
+    for (int k = 0; k < 3; ++k) {
+      CountingResource memory;
+      auto r = createRenderer(casters[k], Options{});
+      r->prepare(scene.mesh, memory);
+      Image image(scene.view.imageWidth, scene.view.imageHeight);
+      FrameStats stats;
+      r->render(scene.view, integrator, image, stats);
+      steps[k] = stats.cellSteps;
+    }
+    EXPECT_GT(steps[0], 0u) << scene.name;
+    EXPECT_EQ(steps[0], steps[1]) << scene.name << ": VF-Ray against ME-Ray";
+    EXPECT_EQ(steps[1], steps[2]) << scene.name << ": ME-Ray against EME-Ray";
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Registry, EveryAlgorithm, ::testing::ValuesIn(algorithmKeys()),
                          [](const auto& info) { return info.param; });
 

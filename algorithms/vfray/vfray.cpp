@@ -23,8 +23,8 @@
 //     visibleFaces    front-facing boundary triangles with    16 B [8 B] per boundary triangle
 //                     their nearest-vertex depth, sorted
 //     pixelPieces     the pieces of the pixels entered more   48 B [40 B] per piece; empty on
-//                     than once (re-entry), kept only while   a convex mesh, no cost per pixel
-//                     they are sorted at the end of the frame
+//                     than once (re-entry), kept until they   a convex mesh, no cost per pixel
+//                     are sorted at the end of the tile
 //   statistics (counted apart, not the algorithm's memory)
 //     creationCounts  per face slot: times the face was       2 B per face slot (8 B/tet);
 //                     created this frame (one per thread)     only for the paper's histogram
@@ -49,12 +49,13 @@
 // alpha, entry and exit depth) of the pixel.
 //
 // Depth order of pieces (non-convex meshes): a pixel may be entered through several visible
-// faces. Its first piece is written to the image; a second one marks the pixel deferred (in
-// the image itself: the caller clears it, so no structure per pixel is needed). At the end of
-// the frame the visible faces overlapping the deferred pixels are cast again for those pixels
-// only, their pieces stored in pixelPieces, sorted by entry depth and composited. So the
-// image is exact in every case, and the cost (a second walk and 48 B per piece) is paid only
-// where a ray enters the mesh more than once.
+// faces. Before any walk, the visible faces' coverage (the casting pass's own decisions, no
+// walk) counts each pixel's entries in the image itself (the caller clears it, so no
+// structure per pixel is needed). A pixel entered once takes its piece at once; the pieces of
+// a pixel entered more than once are stored in pixelPieces and, at the end of the tile,
+// sorted by entry depth and composited. So the image is exact in every case, every piece is
+// walked once, and the cost (a coverage pass and 48 B per stored piece) is paid only where a
+// ray enters the mesh more than once.
 //
 // Deviations from the paper:
 //   - Degenerate rays (through vertices, along edges, in face planes) are not resolved by
@@ -103,8 +104,9 @@ namespace {
 using namespace vfray;
 
 constexpr std::uint32_t kBoundaryMark = kNoSlot - 1;  // prepare's temporary mark in faceSlots
-// Alpha of a pixel whose pieces are recomputed at the end of the frame (no piece gives it).
-constexpr float kDeferred = -1.0f;
+// Alpha of a pixel entered more than once, once its first piece is cast (no piece gives it):
+// its pieces wait in pixelPieces for the end of the tile.
+constexpr float kReentered = -1.0f;
 
 Rgba over(const Rgba& front, const Rgba& back) {
   const double t = 1.0 - front.a;
@@ -134,7 +136,7 @@ class VfRay final : public Renderer {
     UseSet useSet;
     TrackedVector<std::uint32_t> faceSlots, boundaryFaces, neighbours;
   };
-  // What each render thread owns: its computedFaces, its store of deferred pieces, and its
+  // What each render thread owns: its computedFaces, its store of re-entered pieces, and its
   // creation counts (statistics; private so that counting needs no atomic or shared line).
   struct Lane {
     explicit Lane(CountingResource& m)
@@ -166,11 +168,11 @@ class VfRay final : public Renderer {
 
   struct PassCounters {
     std::uint64_t entries = 0;  // (pixel, visible face) pairs walked
-    std::uint64_t rays = 0, deferredPixels = 0, deferredPieces = 0;
+    std::uint64_t rays = 0, reenteredPixels = 0, reenteredPieces = 0;
     std::size_t maxComputedFaces = 0;
-    int i0 = 0, i1 = -1, j0 = 0, j1 = -1;  // box of the deferred pixels
+    int i0 = 0, i1 = -1, j0 = 0, j1 = -1;  // box of the re-entered pixels
     void add(const PassCounters& o) {
-      entries += o.entries, rays += o.rays, deferredPixels += o.deferredPixels, deferredPieces += o.deferredPieces;
+      entries += o.entries, rays += o.rays, reenteredPixels += o.reenteredPixels, reenteredPieces += o.reenteredPieces;
       maxComputedFaces = std::max(maxComputedFaces, o.maxComputedFaces);
     }
   };
@@ -179,12 +181,13 @@ class VfRay final : public Renderer {
   static constexpr int kTileSize = 256;
 
   void collectVisibleFaces();
-  template <class Filter, class Consume>
+  bool faceBox(const Walker<Real>& walker, const VisibleFace<Real>& vf, const PixelRange& clip, Tri& t, P2 (&p)[3],
+               PixelRange& box) const;
+  void countEntries(const Walker<Real>& walker, const PixelRange& tile, Image& image, PassCounters& pass) const;
+  template <class Consume>
   void castVisibleFace(Walker<Real>& walker, Lane& lane, const VisibleFace<Real>& vf, const PixelRange& clip,
-                       Filter&& filter, Consume&& consume, WalkCounters& counters, PassCounters& pass);
-  void composite(Image& image, int i, int j, const Piece<Real>& piece, PassCounters& pass);
-  void resolveDeferred(Walker<Real>& walker, Lane& lane, Image& image, WalkCounters& counters, PassCounters& pass,
-                       bool alone);
+                       Consume&& consume, WalkCounters& counters, PassCounters& pass);
+  void compositeReentered(Lane& lane, Image& image, const PassCounters& pass) const;
   void castTile(const PixelRange& tile, const Integrator& integrator, Image& image, Lane& lane, bool alone,
                 WalkCounters& counters, PassCounters& total);
   std::uint64_t heldBytes() const;
@@ -251,110 +254,110 @@ void VfRay<Real>::collectVisibleFaces() {
   });
 }
 
-// Cast the rays of one visible face: every pixel centre of its projected box (clipped to
-// `clip`, the caller's tile) that it covers and `filter` accepts is walked to its boundary
-// exit and the piece handed to `consume`. The lane's computedFaces is cleared first: its
-// lifetime is one visible face.
+// The projected triangle of a visible face and its box of pixel centres within `clip`; false
+// when the box is empty.
 template <class Real>
-template <class Filter, class Consume>
+bool VfRay<Real>::faceBox(const Walker<Real>& walker, const VisibleFace<Real>& vf, const PixelRange& clip, Tri& t,
+                          P2 (&p)[3], PixelRange& box) const {
+  const std::uint32_t faces = std::uint32_t(trianglesPerCell(mesh_->cellType));
+  t = cellTriangle(*mesh_, vf.key / faces, int(vf.key % faces));
+  for (int k = 0; k < 3; ++k) p[k] = walker.point(t[std::size_t(k)]);
+  if (!pixelRange(std::min({p[0].u, p[1].u, p[2].u}), std::max({p[0].u, p[1].u, p[2].u}),
+                  std::min({p[0].v, p[1].v, p[2].v}), std::max({p[0].v, p[1].v, p[2].v}), width_, height_, box))
+    return false;
+  box.i0 = std::max(box.i0, clip.i0), box.i1 = std::min(box.i1, clip.i1);
+  box.j0 = std::max(box.j0, clip.j0), box.j1 = std::min(box.j1, clip.j1);
+  return box.i0 <= box.i1 && box.j0 <= box.j1;
+}
+
+// Count in each pixel's alpha the visible faces that cover it, with the casting pass's own
+// coverage decisions, before any walk: the caller cleared the image, and the count is all a
+// pixel holds until its first piece. So a pixel entered more than once is known before its
+// first walk, and every piece is walked once.
+template <class Real>
+void VfRay<Real>::countEntries(const Walker<Real>& walker, const PixelRange& tile, Image& image,
+                               PassCounters& pass) const {
+  std::uint64_t degenerate = 0;  // counted by the casting pass, which makes the same tests
+  auto all = [](int, int) { return true; };
+  for (const auto& vf : frame_->visibleFaces.v) {
+    Tri t;
+    P2 p[3];
+    PixelRange r;
+    if (!faceBox(walker, vf, tile, t, p, r)) continue;
+    TriangleCoverage(t[0], p[0], t[1], p[1], t[2], p[2], -1).forEach(r, degenerate, all, [&](int i, int j) {
+      float& entries = image.pixel(i, j)[3];
+      if (entries == 0) ++pass.rays;
+      if (entries == 1) {
+        ++pass.reenteredPixels;
+        if (pass.i0 > pass.i1) pass.i0 = pass.i1 = i, pass.j0 = pass.j1 = j;
+        pass.i0 = std::min(pass.i0, i), pass.i1 = std::max(pass.i1, i);
+        pass.j0 = std::min(pass.j0, j), pass.j1 = std::max(pass.j1, j);
+      }
+      entries += 1;
+    });
+  }
+}
+
+// Cast the rays of one visible face: every pixel centre of its projected box (clipped to
+// `clip`, the caller's tile) that it covers is walked to its boundary exit and the piece
+// handed to `consume`. The lane's computedFaces is cleared first: its lifetime is one
+// visible face.
+template <class Real>
+template <class Consume>
 void VfRay<Real>::castVisibleFace(Walker<Real>& walker, Lane& lane, const VisibleFace<Real>& vf,
-                                  const PixelRange& clip, Filter&& filter, Consume&& consume, WalkCounters& counters,
+                                  const PixelRange& clip, Consume&& consume, WalkCounters& counters,
                                   PassCounters& pass) {
-  const Mesh& mesh = *mesh_;
-  Frame& fr = *frame_;
-  const std::uint32_t faces = std::uint32_t(trianglesPerCell(mesh.cellType));
-  const std::uint32_t cell = vf.key / faces;
-  const Tri t = cellTriangle(mesh, cell, int(vf.key % faces));
-  const P2 a = walker.point(t[0]), b = walker.point(t[1]), c = walker.point(t[2]);
+  Tri t;
+  P2 p[3];
   PixelRange r;
-  if (!pixelRange(std::min({a.u, b.u, c.u}), std::max({a.u, b.u, c.u}), std::min({a.v, b.v, c.v}),
-                  std::max({a.v, b.v, c.v}), width_, height_, r))
-    return;
-  r.i0 = std::max(r.i0, clip.i0), r.i1 = std::min(r.i1, clip.i1);
-  r.j0 = std::max(r.j0, clip.j0), r.j1 = std::min(r.j1, clip.j1);
-  if (r.i0 > r.i1 || r.j0 > r.j1) return;
+  if (!faceBox(walker, vf, clip, t, p, r)) return;
+  const Mesh& mesh = *mesh_;
+  const std::uint32_t cell = vf.key / std::uint32_t(trianglesPerCell(mesh.cellType));
   lane.computedFaces.startVisibleFace();
   const Tri st = sortedTri(t);
-  const ViewPoint<Real>* vv = fr.viewVertices.v.data();
+  const ViewPoint<Real>* vv = frame_->viewVertices.v.data();
   const auto& s = mesh.scalars;
   const FaceParams<Real> entry =
       makeFaceParams<Real>(vv[st[0]], vv[st[1]], vv[st[2]], Real(s[st[0]]), Real(s[st[1]]), Real(s[st[2]]));
   const bool tets = mesh.cellType == CellType::Tet;
   // The face is clockwise (visible, orientation -1): the shared coverage makes
-  // triangleHit's decisions, testing only the pixels next to an edge, and asks filter first.
-  TriangleCoverage(t[0], a, t[1], b, t[2], c, -1).forEach(r, counters.degenerateEvents, filter, [&](int i, int j) {
-    const P2 p = Camera::pixelCenter(i, j);
+  // triangleHit's decisions, testing only the pixels next to an edge.
+  auto all = [](int, int) { return true; };
+  TriangleCoverage(t[0], p[0], t[1], p[1], t[2], p[2], -1).forEach(r, counters.degenerateEvents, all, [&](int i, int j) {
+    const P2 pc = Camera::pixelCenter(i, j);
     ++pass.entries;
-    const Real zIn = entry.depthAt(p), sIn = entry.scalarAt(p);
-    consume(i, j, tets ? walker.walkTet(cell, t[0], t[1], t[2], zIn, sIn, p) : walker.walkHex(cell, zIn, sIn, p));
+    const Real zIn = entry.depthAt(pc), sIn = entry.scalarAt(pc);
+    consume(i, j, tets ? walker.walkTet(cell, t[0], t[1], t[2], zIn, sIn, pc) : walker.walkHex(cell, zIn, sIn, pc));
   });
   pass.maxComputedFaces = std::max(pass.maxComputedFaces, lane.computedFaces.faces.v.size());
 }
 
-// The first piece of a pixel is its value. A pixel with a second piece (re-entry) is marked
-// deferred in the image itself and recomputed at the end of the frame, so no structure per
-// pixel is needed: the cleared image says which pixels have a piece. A piece that rounds to
-// zero in the float image changes nothing in any order, except that a pixel whose first
-// piece is such a one is deferred too (it would still look empty).
+// Composite the re-entered pixels of a tile: each one's stored pieces in entry-depth order.
+// A total order (colour breaks depth ties), so that a pixel's pieces composite the same
+// whichever other pixels share the store (it holds one tile's, and tiles follow threads).
 template <class Real>
-void VfRay<Real>::composite(Image& image, int i, int j, const Piece<Real>& piece, PassCounters& pass) {
-  float* px = image.pixel(i, j);
-  if (px[3] == kDeferred) return;
-  const Rgba& c = piece.rgba;
-  const bool visible = float(c.r) != 0 || float(c.g) != 0 || float(c.b) != 0 || float(c.a) != 0;
-  const bool empty = px[0] == 0 && px[1] == 0 && px[2] == 0 && px[3] == 0;
-  if (empty) ++pass.rays;
-  if (empty && visible) {
-    image.set(i, j, c);
-    return;
-  }
-  if (!empty && !visible) return;
-  ++pass.deferredPixels;
-  px[0] = px[1] = px[2] = 0;
-  px[3] = kDeferred;
-  if (pass.i0 > pass.i1) pass.i0 = pass.i1 = i, pass.j0 = pass.j1 = j;
-  pass.i0 = std::min(pass.i0, i), pass.i1 = std::max(pass.i1, i);
-  pass.j0 = std::min(pass.j0, j), pass.j1 = std::max(pass.j1, j);
-}
-
-// Cast the visible faces again for the deferred pixels only, keep every piece, and
-// composite each pixel's pieces in entry-depth order. `alone`: the only thread, so the
-// frame's peak can be noted at each growth.
-template <class Real>
-void VfRay<Real>::resolveDeferred(Walker<Real>& walker, Lane& lane, Image& image, WalkCounters& counters,
-                                  PassCounters& pass, bool alone) {
-  Frame& fr = *frame_;
-  auto& pieces = lane.pixelPieces;
-  pieces.v.clear();
-  const PixelRange clip{pass.i0, pass.i1, pass.j0, pass.j1};
-  auto deferred = [&](int i, int j) { return image.pixel(i, j)[3] == kDeferred; };
-  auto keep = [&](int i, int j, const Piece<Real>& piece) {
-    if (pieces.v.size() == pieces.v.capacity()) {
-      const std::uint64_t transient = pieces.grow(pieces.v.size() + 1);
-      if (alone) notePeakTotal(transient);
-    }
-    pieces.v.push_back({std::uint32_t(std::size_t(j) * width_ + i), piece.zIn, piece.rgba});
-  };
-  PassCounters again;
-  for (const auto& vf : fr.visibleFaces.v) castVisibleFace(walker, lane, vf, clip, deferred, keep, counters, again);
-  pass.maxComputedFaces = std::max(pass.maxComputedFaces, again.maxComputedFaces);
-  pass.deferredPieces += pieces.v.size();
-  // A total order (colour breaks depth ties), so that a pixel's pieces composite the same
-  // whichever other pixels share the store (it holds one tile's, and tiles follow threads).
-  std::sort(pieces.v.begin(), pieces.v.end(), [](const auto& x, const auto& y) {
+void VfRay<Real>::compositeReentered(Lane& lane, Image& image, const PassCounters& pass) const {
+  // A re-entered pixel whose pieces all round to zero stores none: it ends empty.
+  for (int j = pass.j0; j <= pass.j1; ++j)
+    for (int i = pass.i0; i <= pass.i1; ++i)
+      if (image.pixel(i, j)[3] == kReentered) image.set(i, j, Rgba{});
+  auto& pieces = lane.pixelPieces.v;
+  std::sort(pieces.begin(), pieces.end(), [](const auto& x, const auto& y) {
     return std::tie(x.pixel, x.zIn, x.rgba.r, x.rgba.g, x.rgba.b, x.rgba.a) <
            std::tie(y.pixel, y.zIn, y.rgba.r, y.rgba.g, y.rgba.b, y.rgba.a);
   });
-  for (std::size_t k = 0; k < pieces.v.size();) {
-    const std::uint32_t pixel = pieces.v[k].pixel;
+  for (std::size_t k = 0; k < pieces.size();) {
+    const std::uint32_t pixel = pieces[k].pixel;
     Rgba acc;
-    for (; k < pieces.v.size() && pieces.v[k].pixel == pixel; ++k) acc = over(acc, pieces.v[k].rgba);
+    for (; k < pieces.size() && pieces[k].pixel == pixel; ++k) acc = over(acc, pieces[k].rgba);
     image.set(int(pixel % std::uint32_t(width_)), int(pixel / std::uint32_t(width_)), acc);
   }
 }
 
-// One tile: its pixels' pieces from every visible face overlapping it, in the shared depth
-// order, then its deferred pixels.
+// One tile: count the entries of its pixels, cast every visible face overlapping it in the
+// shared depth order (a pixel entered once takes its piece at once, the pieces of one
+// entered more than once are stored), then composite the stored pieces in depth order.
+// `alone`: the only thread, so the frame's peak can be noted at each growth of the store.
 template <class Real>
 void VfRay<Real>::castTile(const PixelRange& tile, const Integrator& integrator, Image& image, Lane& lane, bool alone,
                            WalkCounters& counters, PassCounters& total) {
@@ -363,10 +366,28 @@ void VfRay<Real>::castTile(const PixelRange& tile, const Integrator& integrator,
   Walker<Real> walker(*mesh_, fr.viewVertices.v.data(), ps.useSet, useNeighbours_ ? ps.neighbours.v.data() : nullptr,
                       ps.faceSlots.v.data(), lane.computedFaces, lane.creationCounts.v.data(), integrator, counters);
   PassCounters pass;
-  auto all = [](int, int) { return true; };
-  auto compose = [&](int i, int j, const Piece<Real>& piece) { composite(image, i, j, piece, pass); };
-  for (const auto& vf : fr.visibleFaces.v) castVisibleFace(walker, lane, vf, tile, all, compose, counters, pass);
-  if (pass.deferredPixels > 0) resolveDeferred(walker, lane, image, counters, pass, alone);
+  countEntries(walker, tile, image, pass);
+  auto& pieces = lane.pixelPieces;
+  pieces.v.clear();
+  auto place = [&](int i, int j, const Piece<Real>& piece) {
+    float* px = image.pixel(i, j);
+    if (px[3] == 1.0f) {  // the pixel's only entry
+      image.set(i, j, piece.rgba);
+      return;
+    }
+    px[3] = kReentered;
+    // A piece that rounds to zero in the float image changes nothing in any order.
+    const Rgba& c = piece.rgba;
+    if (float(c.r) == 0 && float(c.g) == 0 && float(c.b) == 0 && float(c.a) == 0) return;
+    if (pieces.v.size() == pieces.v.capacity()) {
+      const std::uint64_t transient = pieces.grow(pieces.v.size() + 1);
+      if (alone) notePeakTotal(transient);
+    }
+    pieces.v.push_back({std::uint32_t(std::size_t(j) * width_ + i), piece.zIn, c});
+  };
+  for (const auto& vf : fr.visibleFaces.v) castVisibleFace(walker, lane, vf, tile, place, counters, pass);
+  pass.reenteredPieces = pieces.v.size();
+  if (pass.reenteredPixels > 0) compositeReentered(lane, image, pass);
   total.add(pass);
 }
 
@@ -436,8 +457,8 @@ void VfRay<Real>::render(const View& view, const Integrator& integrator, Image& 
   stats.extra["visibleFaces"] += visible;
   stats.extra["maxComputedFaces"] = std::max(stats.extra["maxComputedFaces"], double(pass.maxComputedFaces));
   stats.extra["pixelsPerVisibleFace"] += visible > 0 ? double(pass.entries) / visible : 0.0;
-  stats.extra["deferredPixels"] += double(pass.deferredPixels);
-  stats.extra["deferredPieces"] += double(pass.deferredPieces);
+  stats.extra["deferredPixels"] += double(pass.reenteredPixels);
+  stats.extra["deferredPieces"] += double(pass.reenteredPieces);
   stats.nanPixels = image.nanPixels();
 }
 
