@@ -1,6 +1,6 @@
 # umvr_harness: scene building and result writing shared by umvr and umvr-bench.
 add_library(umvr_harness STATIC scene.cpp dataset_scene.cpp timed_frame.cpp footprint.cpp json_report.cpp commands.cpp run_args.cpp perf_counters.cpp
-  child_process.cpp cachegrind.cpp matrix_config.cpp run_result.cpp peer_dispatch.cpp matrix_eta.cpp mpi_session.cpp rank_report.cpp)
+  child_process.cpp cachegrind.cpp matrix_config.cpp run_result.cpp peer_dispatch.cpp matrix_eta.cpp mpi_session.cpp rank_report.cpp cpu_choice.cpp)
 add_dependencies(umvr_harness umvr_version)
 target_include_directories(umvr_harness PUBLIC ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(umvr_harness PUBLIC umvr_algorithms umvr_datasets nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -1,6 +1,7 @@
 #include "child_process.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -121,6 +122,12 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
     if (limits.memoryLimitBytes) {
       rlimit rl{rlim_t(limits.memoryLimitBytes), rlim_t(limits.memoryLimitBytes)};
       setrlimit(RLIMIT_AS, &rl);
+    }
+    if (limits.cpu >= 0 && limits.cpu < CPU_SETSIZE) {
+      cpu_set_t one;
+      CPU_ZERO(&one);
+      CPU_SET(limits.cpu, &one);
+      sched_setaffinity(0, sizeof one, &one);
     }
     execv(cargv[0], cargv.data());
     const char msg[] = "umvr matrix: execv failed\n";

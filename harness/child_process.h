@@ -12,6 +12,7 @@ namespace umvr {
 struct ChildLimits {
   double timeLimitSeconds = 0;     // 0 = none; killed with SIGKILL when exceeded
   std::uint64_t memoryLimitBytes = 0;  // 0 = none; RLIMIT_AS in the child
+  int cpu = -1;                        // >= 0: the child runs on this CPU only
 };
 
 struct ChildResult {

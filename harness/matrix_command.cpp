@@ -22,6 +22,7 @@
 #include "../algorithms/common/error.h"
 #include "child_process.h"
 #include "commands.h"
+#include "cpu_choice.h"
 #include "json_report.h"
 #include "matrix_config.h"
 #include "matrix_eta.h"
@@ -194,6 +195,15 @@ Outcome runMeasured(const MatrixConfig& c, RunArgs run, const std::string& resul
   // valgrind runs the render 20-100x slower: its cells get ten times the limit.
   limits.timeLimitSeconds = c.timeLimitSeconds * (run.counters == "cachegrind" ? 10 : 1);
   if (applyMemoryLimit) limits.memoryLimitBytes = c.memoryLimitBytes;
+  json cpuChoice = {{"pinned", false}};
+  const std::vector<int> cpus = allowedCpus();
+  if (c.pinFastestCpu && run.threads == 1 && cpus.size() > 1) {
+    const std::vector<double> probe = probeCpus(cpus);
+    if (const int k = fastest(probe); k >= 0) {
+      limits.cpu = cpus[std::size_t(k)];
+      cpuChoice = {{"pinned", true}, {"cpu", limits.cpu}, {"cpus", cpus}, {"probeSeconds", probe}};
+    }
+  }
   const std::vector<std::string> argv = childArgv(run);
   const ChildResult r = runChild(argv, limits, log);
   Outcome out;
@@ -222,6 +232,7 @@ Outcome runMeasured(const MatrixConfig& c, RunArgs run, const std::string& resul
   j["child"] = childJson(r, argv);
   j["rss"] = {{"peakBytes", r.peakRssBytes}, {"source", "wait4 ru_maxrss of the child"}};
   j["limits"] = {{"timeLimitSeconds", limits.timeLimitSeconds}, {"memoryLimitBytes", limits.memoryLimitBytes}};
+  j["cpuChoice"] = cpuChoice;
   out.result = std::move(j);
   return out;
 }

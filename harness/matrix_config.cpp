@@ -247,7 +247,7 @@ MatrixConfig loadMatrixConfig(const std::string& path, const std::string& manife
                                                  "cachegrindSizes", "cachegrindAlgorithms", "options",
                                                  "integrator", "threads", "repeat", "repeatBySize",
                                                  "timeLimitSeconds", "skipOverTimeLimit", "memoryLimitBytes",
-                                                 "selftest"};
+                                                 "pinFastestCpu", "selftest"};
   for (const auto& [k, v] : j.items())
     if (std::find(known.begin(), known.end(), k) == known.end())
       throw InputError(path + ": unknown key '" + k + "'");
@@ -340,6 +340,10 @@ MatrixConfig loadMatrixConfig(const std::string& path, const std::string& manife
     if (j.contains("skipOverTimeLimit")) {
       if (!j["skipOverTimeLimit"].is_boolean()) throw InputError(path + ": 'skipOverTimeLimit' must be true or false");
       c.skipOverTimeLimit = j["skipOverTimeLimit"].get<bool>();
+    }
+    if (j.contains("pinFastestCpu")) {
+      if (!j["pinFastestCpu"].is_boolean()) throw InputError(path + ": 'pinFastestCpu' must be true or false");
+      c.pinFastestCpu = j["pinFastestCpu"].get<bool>();
     }
     if (j.contains("timeLimitSeconds")) {
       const json& t = j["timeLimitSeconds"];

@@ -44,6 +44,9 @@ struct MatrixConfig {
   // Skip a cell that an earlier cell of its algorithm and dataset shows cannot end in time: a
   // smaller image timed out, or its time scaled to this one's pixels exceeds the limit.
   bool skipOverTimeLimit = false;
+  // Run each one-thread cell on the CPU that a probe just before it found fastest
+  // (cpu_choice.h: a virtual machine may serve its CPUs at different speeds).
+  bool pinFastestCpu = true;
   double timeLimitSeconds = 600;
   std::uint64_t memoryLimitBytes = 0;
   nlohmann::json selftest;                    // test hooks: {"crashAtSize": "16x16", ...}

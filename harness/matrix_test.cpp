@@ -18,6 +18,7 @@
 
 #include "cachegrind.h"
 #include "child_process.h"
+#include "cpu_choice.h"
 #include "matrix_config.h"
 #include "perf_counters.h"
 
@@ -275,6 +276,7 @@ TEST_F(HarnessTest, ConfigurationFieldsAreValidated) {
       {{{"repeatBySize", {{"8", 0}}}}, "repeatBySize.8"},
       {{{"repeatBySize", {8, 1}}}, "'repeatBySize'"},
       {{{"skipOverTimeLimit", 1}}, "'skipOverTimeLimit'"},
+      {{{"pinFastestCpu", "yes"}}, "'pinFastestCpu'"},
       {{{"name", "a/b"}}, "name"},
   };
   for (const auto& [patch, needle] : cases) {
@@ -493,6 +495,18 @@ TEST_F(HarnessTest, TinyMatrixWritesEveryFieldAndARerunSkipsDoneCells) {
               std::max<std::uint64_t>(j["rss"]["peakBytes"].get<std::uint64_t>(), baseRss) - baseRss);
     EXPECT_EQ(j["cell"]["key"], cell.key);
     EXPECT_EQ(j["child"]["exitCode"], 0);
+    // Where the machine has several CPUs, the cell ran on the one its probe found fastest.
+    const std::vector<int> cpus = allowedCpus();
+    ASSERT_EQ(j["cpuChoice"]["pinned"].get<bool>(), cpus.size() > 1) << j["cpuChoice"].dump();
+    if (cpus.size() > 1) {
+      const std::vector<double> probe = j["cpuChoice"]["probeSeconds"].get<std::vector<double>>();
+      ASSERT_EQ(probe.size(), cpus.size());
+      const int chosen = j["cpuChoice"]["cpu"].get<int>();
+      EXPECT_EQ(chosen, cpus[std::size_t(fastest(probe))]);
+      EXPECT_EQ(j["context"]["cpuAffinity"], json::array({chosen})) << "the child itself saw one CPU";
+    } else {
+      EXPECT_EQ(j["context"]["cpuAffinity"], json(cpus));
+    }
   }
   const auto stamp = fs::last_write_time(cells[0].resultPath);
   const ChildResult second = matrix(config);
