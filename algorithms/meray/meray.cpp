@@ -20,6 +20,9 @@
 //     it meets has one entry and one exit triangle (two of each in a non-convex hex), and
 //     neighbours agree. The Use_Set is still built, kept and counted as the paper's structure;
 //     here it serves to find the face neighbours in prepare().
+//   - A tet's exit is found from the entry triangle by the shared tetExit (the side of p
+//     relative to the three edges from the apex), not by intersecting the back faces: the
+//     decision is triangleHit's, with two or three orientation tests per cell.
 //   - Hex quads are two triangles (the suite's shared split rule), so hex faces are planar per
 //     triangle; the paper intersects quads.
 //   - The face neighbour stores the neighbour's own face index as well (same 4 bytes), so the

@@ -36,6 +36,7 @@
 #include "../common/options.h"
 #include "../common/parallel.h"
 #include "../common/renderer.h"
+#include "../common/tet_exit.h"
 #include "cell_adjacency.h"
 #include "discard_resize.h"
 #include "entry_lists.h"
@@ -165,9 +166,9 @@ class RayCaster final : public Renderer {
     const ViewPoint<double>* vv = frame_->viewVertices.data();
     bool resolved = true;
     SegmentCarry carry;
+    auto point = [vv](std::uint32_t w) { return P2{vv[w].u, vv[w].v}; };
     auto hit = [&](const Tri& t) {
-      return triangleHit(t[0], P2{vv[t[0]].u, vv[t[0]].v}, t[1], P2{vv[t[1]].u, vv[t[1]].v}, t[2],
-                         P2{vv[t[2]].u, vv[t[2]].v}, p, stats.degenerateEvents);
+      return triangleHit(t[0], point(t[0]), t[1], point(t[1]), t[2], point(t[2]), p, stats.degenerateEvents);
     };
     while (entry != end) {
       std::uint32_t cf = entry->cellFace;
@@ -179,25 +180,18 @@ class RayCaster final : public Renderer {
         std::uint32_t out;
         Tri outTri;
         if constexpr (kFaces == 4) {
-          // Exactly one other face holds p (winding of the perturbed point) in a valid
-          // mesh; the third is tested too, so that a cell where none does (a folded or
+          // The shared tet exit from the entry face (the outward triangle `in`, clockwise in
+          // view space with p inside). A cell where no back face holds p (a folded or
           // inverted cell) ends the ray as unresolved instead of walking on through it.
           const std::uint32_t* v = mesh.cells.data() + std::size_t(cell) * 4;
-          auto tri = [&](std::uint32_t f) { return Tri{v[kTetFaces[f][0]], v[kTetFaces[f][1]], v[kTetFaces[f][2]]}; };
-          out = (in + 1) & 3;
-          outTri = tri(out);
-          if (hit(outTri) != 1) {
-            out = (in + 2) & 3;
-            outTri = tri(out);
-            if (hit(outTri) != 1) {
-              out = (in + 3) & 3;
-              outTri = tri(out);
-              if (hit(outTri) != 1) {
-                resolved = false;
-                break;
-              }
-            }
+          const TetExit e = tetExit(v, v[kTetFaces[in][0]], v[kTetFaces[in][1]], v[kTetFaces[in][2]], point, p);
+          if (e.degenerate) ++stats.degenerateEvents;
+          if (e.face < 0) {
+            resolved = false;
+            break;
           }
+          out = std::uint32_t(e.face);
+          outTri = Tri{e.b, e.a, e.d};
         } else {
           Tri tris[12];
           cellTriangles(mesh, cell, tris);

@@ -13,6 +13,7 @@
 #include "../common/integrator.h"
 #include "../common/mesh.h"
 #include "../common/predicates.h"
+#include "../common/tet_exit.h"
 #include "../common/use_set.h"
 #include "vfray_structures.h"
 
@@ -52,41 +53,20 @@ class Walker {
   P2 point(std::uint32_t v) const { return {double(view_[v].u), double(view_[v].v)}; }
 
   // Walk a tetrahedral mesh from cell c, entered through its outward triangle (x, y, z) —
-  // clockwise in view space with p inside — at depth zIn with scalar sIn.
-  //
-  // For an entry face (x, y, z) and apex d, the cell's other outward faces are (y, x, d),
-  // (z, y, d) and (x, z, d). p is inside the entry face, so it is already on the inner side
-  // of the three entry edges; which back face holds p is decided by the side of p relative
-  // to the three edges d → x, d → y, d → z alone (the entry face's edge signs are reused):
-  // (y, x, d) iff tx < 0 < ty, (z, y, d) iff ty < 0 < tz, (x, z, d) iff tz < 0 < tx. This is
-  // exactly triangleHit(...) == +1 on that face, with two or three orient2d calls per cell
-  // instead of about twelve.
+  // clockwise in view space with p inside — at depth zIn with scalar sIn. The exit is the
+  // shared tetExit (two or three orientation tests per cell).
   Piece<Real> walkTet(std::uint32_t c, std::uint32_t x, std::uint32_t y, std::uint32_t z, Real zIn, Real sIn,
                       P2 p) {
     Piece<Real> piece{{}, zIn, zIn};
     SegmentCarry carry;
+    auto at = [this](std::uint32_t w) { return point(w); };
     for (std::uint64_t step = 0; step < maxSteps_; ++step) {
-      const std::uint32_t* v = mesh_.cell(c);
-      auto local = [v](std::uint32_t w) { return v[0] == w ? 0 : v[1] == w ? 1 : v[2] == w ? 2 : v[3] == w ? 3 : -8; };
-      const int lx = local(x), ly = local(y), lz = local(z), ld = 6 - lx - ly - lz;
-      if ((lx | ly | lz) < 0) break;  // the neighbour does not hold the face: lost
-      const std::uint32_t d = v[ld];
-      const P2 pd = point(d);
-      bool degenerate = false;
-      int tx = edgeSideCanonical(d, pd, x, point(x), p, degenerate), ty = 2, tz = 2;
-      auto sideY = [&] { return ty == 2 ? (ty = edgeSideCanonical(d, pd, y, point(y), p, degenerate)) : ty; };
-      auto sideZ = [&] { return tz == 2 ? (tz = edgeSideCanonical(d, pd, z, point(z), p, degenerate)) : tz; };
-      int lf;
-      std::uint32_t a, b;  // the exit face is (b, a, d); the next cell enters through (a, b, d)
-      if (tx < 0 && sideY() > 0) lf = lz, a = x, b = y;
-      else if (tx > 0 && sideZ() < 0) lf = ly, a = z, b = x;
-      else if (sideY() < 0 && sideZ() > 0) lf = lx, a = y, b = z;
-      else {
-        if (degenerate) ++counters_.degenerateEvents;
-        break;  // no back face holds p: lost, counted (only an invalid mesh, e.g. a folded cell)
-      }
-      if (degenerate) ++counters_.degenerateEvents;
-      const Face& f = face(c * 4 + std::uint32_t(lf), c, Tri{b, a, d});
+      const TetExit e = tetExit(mesh_.cell(c), x, y, z, at, p);
+      if (e.degenerate) ++counters_.degenerateEvents;
+      // No back face holds p: lost, counted (only an invalid mesh, e.g. a folded cell).
+      if (e.face < 0) break;
+      const std::uint32_t a = e.a, b = e.b, d = e.d;
+      const Face& f = face(c * 4 + std::uint32_t(e.face), c, Tri{b, a, d});
       const Real zOut = f.params.depthAt(p), sOut = f.params.scalarAt(p);
       const std::uint32_t next = f.neighbour;
       integrate(zIn, zOut, sIn, sOut, piece.rgba, carry);
