@@ -5,7 +5,6 @@
 #include <fstream>
 
 #include "../algorithms/common/error.h"
-#include "cpu_choice.h"
 #include "version.h"
 
 namespace umvr {
@@ -81,8 +80,7 @@ nlohmann::json buildContext() {
   std::ifstream("/proc/loadavg") >> load;
   return {{"gitSha", kUmvrGitSha},     {"compiler", kUmvrCompiler}, {"flags", kUmvrFlags},
           {"buildType", kUmvrBuildType}, {"build", kUmvrBuildKind}, {"cpu", cpu},              {"host", host},
-          {"hardwareThreads", sysconf(_SC_NPROCESSORS_ONLN)}, {"loadAverage1m", load},
-          {"cpuAffinity", allowedCpus()}};
+          {"hardwareThreads", sysconf(_SC_NPROCESSORS_ONLN)}, {"loadAverage1m", load}};
 }
 
 }  // namespace umvr

@@ -15,6 +15,7 @@
 #include "../algorithms/common/image.h"
 #include "../algorithms/common/registry.h"
 #include "cachegrind.h"
+#include "cpu_choice.h"
 #include "child_process.h"
 #include "commands.h"
 #include "dataset_scene.h"
@@ -35,8 +36,11 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// The context says which CPUs the run could use: a matrix cell pinned to one shows it.
 nlohmann::json baseResult(const RunArgs& a) {
-  return {{"status", "ok"}, {"parameters", parametersJson(a)}, {"context", buildContext()}};
+  nlohmann::json context = buildContext();
+  context["cpuAffinity"] = allowedCpus();
+  return {{"status", "ok"}, {"parameters", parametersJson(a)}, {"context", context}};
 }
 
 // Hidden test mode: allocate a known amount through a CountingResource and touch it, so
