@@ -351,28 +351,41 @@ TEST(ScriptsOnResults, ReadmeTablesRewriteOnlyTheMeasuredSection) {
   EXPECT_NE(readme.find(heap), std::string::npos) << heap << "\n" << readme;
 }
 
+// A matrix of VF-Ray and ME-Ray on a small cube named `dataset` at 16², run into dir/raw/smoke.
+Result runSmokeMatrix(const fs::path& dir, const std::string& dataset) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "smoke.json") << R"({"name": "smoke", "algorithms": ["vfray", "meray"], "datasets": [{"name": ")"
+                                    << dataset << R"(", "mesh": "builtin:cube-4-tet5"}], "sizes": [16], "repeat": 1,
+      "timeLimitSeconds": 120})";
+  return runShell(umvrBinary().string() + " matrix " + (dir / "smoke.json").string() + " --raw-dir " +
+                  (dir / "raw").string() + " --manifest " + (dir / "none.json").string());
+}
+
+// make_tables.py from dir/raw/smoke into dir/out.
+Result makeSmokeTables(const fs::path& dir) {
+  return runShell("/usr/bin/python3 " + (sourceDir() / "harness/tables/make_tables.py").string() + " --raw " +
+                  (dir / "raw" / "smoke").string() + " --out " + (dir / "out").string());
+}
+
+std::string readText(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
 // The tables show the paper's printed value beside ours in every cell, list the paper's rows
 // that were not run, and the cache table gives the paper's own sentence.
 TEST(ScriptsOnResults, TablesShowThePaperBesideOurs) {
   if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
   if (!fs::exists(umvrBinary())) GTEST_SKIP() << "umvr not built at " << umvrBinary();
   const fs::path dir = fs::temp_directory_path() / ("umvr-paper-tables-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  std::ofstream(dir / "smoke.json") << R"({"name": "smoke", "algorithms": ["vfray", "meray"], "datasets": [{"name":
-      "blunt", "mesh": "builtin:cube-4-tet5"}], "sizes": [16], "repeat": 1, "timeLimitSeconds": 120})";
-  const Result m = runShell(umvrBinary().string() + " matrix " + (dir / "smoke.json").string() + " --raw-dir " +
-                            (dir / "raw").string() + " --manifest " + (dir / "none.json").string());
+  const Result m = runSmokeMatrix(dir, "blunt");
   ASSERT_EQ(m.status, 0) << m.output;
-  const Result r = runShell("/usr/bin/python3 " + (sourceDir() / "harness/tables/make_tables.py").string() + " --raw " +
-                            (dir / "raw" / "smoke").string() + " --out " + (dir / "out").string());
+  const Result r = makeSmokeTables(dir);
   ASSERT_EQ(r.status, 0) << r.output;
-  auto read = [&](const char* name) {
-    std::ifstream f(dir / "out" / name);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-  };
-  const std::string table2 = read("table2.md"), table3 = read("table3.md"), cache = read("cache.md");
+  const std::string table2 = readText(dir / "out" / "table2.md"), table3 = readText(dir / "out" / "table3.md"),
+                    cache = readText(dir / "out" / "cache.md");
   std::error_code ec;
   fs::remove_all(dir, ec);
   // results/paper/table2_memory.csv: blunt 512x512 VF-Ray 14 MB, ME-Ray 404 %.
@@ -391,11 +404,7 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredUnderLoad) {
   if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
   if (!fs::exists(umvrBinary())) GTEST_SKIP() << "umvr not built at " << umvrBinary();
   const fs::path dir = fs::temp_directory_path() / ("umvr-loaded-tables-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  std::ofstream(dir / "smoke.json") << R"({"name": "smoke", "algorithms": ["vfray", "meray"], "datasets": [{"name":
-      "cube", "mesh": "builtin:cube-4-tet5"}], "sizes": [16], "repeat": 1, "timeLimitSeconds": 120})";
-  const Result m = runShell(umvrBinary().string() + " matrix " + (dir / "smoke.json").string() + " --raw-dir " +
-                            (dir / "raw").string() + " --manifest " + (dir / "none.json").string());
+  const Result m = runSmokeMatrix(dir, "cube");
   ASSERT_EQ(m.status, 0) << m.output;
   // The test's own machine may be busy: set both loads.
   for (const auto& [algorithm, load] : {std::pair{"vfray", 0.5}, std::pair{"meray", 9.0}}) {
@@ -406,16 +415,9 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredUnderLoad) {
     j["context"]["loadAverage1m"] = load;
     std::ofstream(p) << j.dump(2);
   }
-  const Result r = runShell("/usr/bin/python3 " + (sourceDir() / "harness/tables/make_tables.py").string() + " --raw " +
-                            (dir / "raw" / "smoke").string() + " --out " + (dir / "out").string());
+  const Result r = makeSmokeTables(dir);
   ASSERT_EQ(r.status, 0) << r.output;
-  auto read = [&](const char* name) {
-    std::ifstream f(dir / "out" / name);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-  };
-  const std::string table2 = read("table2.md"), table3 = read("table3.md");
+  const std::string table2 = readText(dir / "out" / "table2.md"), table3 = readText(dir / "out" / "table3.md");
   std::error_code ec;
   fs::remove_all(dir, ec);
   const std::size_t row = table3.find("| cube | 16x16 | ");

@@ -278,13 +278,12 @@ template <class Real>
 void VfRay<Real>::countEntries(const Walker<Real>& walker, const PixelRange& tile, Image& image,
                                PassCounters& pass) const {
   std::uint64_t degenerate = 0;  // counted by the casting pass, which makes the same tests
-  auto all = [](int, int) { return true; };
   for (const auto& vf : frame_->visibleFaces.v) {
     Tri t;
     P2 p[3];
     PixelRange r;
     if (!faceBox(walker, vf, tile, t, p, r)) continue;
-    TriangleCoverage(t[0], p[0], t[1], p[1], t[2], p[2], -1).forEach(r, degenerate, all, [&](int i, int j) {
+    TriangleCoverage(t[0], p[0], t[1], p[1], t[2], p[2], -1).forEach(r, degenerate, [&](int i, int j) {
       float& entries = image.pixel(i, j)[3];
       if (entries == 0) ++pass.rays;
       if (entries == 1) {
@@ -322,8 +321,7 @@ void VfRay<Real>::castVisibleFace(Walker<Real>& walker, Lane& lane, const Visibl
   const bool tets = mesh.cellType == CellType::Tet;
   // The face is clockwise (visible, orientation -1): the shared coverage makes
   // triangleHit's decisions, testing only the pixels next to an edge.
-  auto all = [](int, int) { return true; };
-  TriangleCoverage(t[0], p[0], t[1], p[1], t[2], p[2], -1).forEach(r, counters.degenerateEvents, all, [&](int i, int j) {
+  TriangleCoverage(t[0], p[0], t[1], p[1], t[2], p[2], -1).forEach(r, counters.degenerateEvents, [&](int i, int j) {
     const P2 pc = Camera::pixelCenter(i, j);
     ++pass.entries;
     const Real zIn = entry.depthAt(pc), sIn = entry.scalarAt(pc);
