@@ -398,21 +398,24 @@ TEST(ScriptsOnResults, TablesShowThePaperBesideOurs) {
   EXPECT_NE(cache.find("near 0%"), std::string::npos) << cache;
 }
 
-// A run that started while the machine was busy is marked in the time tables, with a note that
-// says how to measure it again; the memory table is not marked (load does not change it).
-TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredUnderLoad) {
+// A run whose frames waited while another process held their CPU is marked in the time tables,
+// with a note that says how to measure it again; the memory table is not marked (sharing a
+// CPU does not change it).
+TEST(ScriptsOnResults, TimeTablesMarkRunsThatSharedTheirCpu) {
   if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
   if (!fs::exists(umvrBinary())) GTEST_SKIP() << "umvr not built at " << umvrBinary();
-  const fs::path dir = fs::temp_directory_path() / ("umvr-loaded-tables-" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("umvr-contended-tables-" + std::to_string(::getpid()));
   const Result m = runSmokeMatrix(dir, "cube");
   ASSERT_EQ(m.status, 0) << m.output;
-  // The test's own machine may be busy: set both loads.
-  for (const auto& [algorithm, load] : {std::pair{"vfray", 0.5}, std::pair{"meray", 9.0}}) {
+  // The test's own machine may be busy: set both runs' wall times from their CPU times.
+  for (const auto& [algorithm, wallPerCpu] : {std::pair{"vfray", 1.0}, std::pair{"meray", 3.0}}) {
     const fs::path p = dir / "raw" / "smoke" / algorithm / "cube" / "16.json";
     std::ifstream in(p);
     nlohmann::json j = nlohmann::json::parse(in);
     in.close();
-    j["context"]["loadAverage1m"] = load;
+    nlohmann::json& wall = j["renderSeconds"]["all"];
+    for (std::size_t i = 0; i < wall.size(); ++i)
+      wall[i] = wallPerCpu * j["renderCpuSeconds"]["all"][i].get<double>() + (wallPerCpu > 1 ? 0.01 : 0.0);
     std::ofstream(p) << j.dump(2);
   }
   const Result r = makeSmokeTables(dir);
@@ -425,9 +428,10 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredUnderLoad) {
   const std::string line = table3.substr(row, table3.find('\n', row) - row);
   EXPECT_EQ(line.find("‡"), line.rfind("‡")) << "only ME-Ray's cell: " << line;
   EXPECT_NE(line.find("%‡ |"), std::string::npos) << line;
-  EXPECT_NE(table3.find("1 of the runs started at a 1-minute load average above 1.5 (up to 9.0)"), std::string::npos)
+  EXPECT_NE(table3.find("in 1 of the runs the median frame took more than 2% longer on the wall clock"),
+            std::string::npos)
       << table3;
-  EXPECT_NE(table3.find("RERUN_LOADED=1.5"), std::string::npos) << table3;
+  EXPECT_NE(table3.find("RERUN_CONTENDED=1"), std::string::npos) << table3;
   EXPECT_EQ(table2.find("‡"), std::string::npos) << table2;
 }
 

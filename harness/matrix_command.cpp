@@ -9,15 +9,17 @@
 #include <fnmatch.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
-#include <map>
-#include <optional>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <optional>
+#include <vector>
 
 #include "../algorithms/common/error.h"
 #include "child_process.h"
@@ -42,7 +44,7 @@ struct MatrixArgs {
   bool force = false;
   bool retryFailed = false;
   bool dryRun = false;
-  double rerunLoaded = -1;  // >= 0: rerun ok cells that started at a higher 1-minute load
+  bool rerunContended = false;  // rerun ok cells whose CPU another process shared (contention below)
 };
 
 std::string duration(double seconds) {
@@ -70,11 +72,32 @@ json readResult(const std::string& path) {
   }
 }
 
-// The 1-minute load average when a result's run started (0 when it has none).
-double startLoad(const json& result) {
-  if (!result.is_object() || !result.contains("context") || !result["context"].is_object()) return 0;
-  return result["context"].value("loadAverage1m", 0.0);
+// How much longer than its CPU time the median frame of a one-thread result took on the wall
+// clock, as a fraction (0 when it has no frames or ran more threads). A pinned frame that
+// another process shared its CPU with waits while that process runs: its wall time grows and
+// its CPU time does not. A 1-minute load average taken at the start says neither whether the
+// other process used the cell's CPU nor whether it still ran when an hour-long cell ended.
+// On the 2-core VM of results/, a memory-heavy render on the other CPU changed a pinned
+// frame's time by -4 to +4 % (ARCHITECTURE.md §5), while one on the same CPU doubled it.
+double contention(const json& result) {
+  if (!result.is_object() || result.value("threads", 0) != 1 || !result.contains("renderSeconds") ||
+      !result.contains("renderCpuSeconds"))
+    return 0;
+  const json& wall = result["renderSeconds"]["all"];
+  const json& cpu = result["renderCpuSeconds"]["all"];
+  if (!wall.is_array() || !cpu.is_array() || wall.size() != cpu.size() || wall.empty()) return 0;
+  std::vector<double> excess;
+  for (std::size_t i = 0; i < wall.size(); ++i) {
+    const double w = wall[i].get<double>(), c = cpu[i].get<double>();
+    // A few milliseconds of scheduler noise are not contention, however short the frame.
+    excess.push_back(c > 0 ? std::max(0.0, w - c - 0.005) / c : 0.0);
+  }
+  std::nth_element(excess.begin(), excess.begin() + long(excess.size() / 2), excess.end());
+  return excess[excess.size() / 2];
 }
+
+// Above this, a result counts as contended: make_tables.py marks it with the same threshold.
+constexpr double kContendedAbove = 0.02;
 
 // The render seconds of all of a result's frames (-1 when it has none).
 double renderTotal(const json& result) {
@@ -133,7 +156,17 @@ std::vector<std::string> childArgv(const RunArgs& r) {
   return argv;
 }
 
-json childJson(const ChildResult& r, const std::vector<std::string>& argv) {
+// The executable as a path from the working directory where it lies below it: results are
+// committed, and the command they record should read the same on every clone.
+std::string recordedExecutable(const std::string& path) {
+  std::error_code ec;
+  const fs::path rel = fs::relative(path, fs::current_path(ec), ec);
+  if (ec || rel.empty() || *rel.begin() == "..") return path;
+  return rel.string();
+}
+
+json childJson(const ChildResult& r, std::vector<std::string> argv) {
+  if (!argv.empty()) argv[0] = recordedExecutable(argv[0]);
   return {{"wallSeconds", r.wallSeconds},
           {"exitCode", r.exited ? json(r.exitCode) : json(nullptr)},
           {"signal", r.signal ? json(r.signal) : json(nullptr)},
@@ -270,16 +303,16 @@ int runMatrix(const MatrixArgs& a) {
       p = std::min(p, e.pixels);
     }
   };
-  std::size_t loaded = 0;
+  std::size_t contended = 0;
   for (auto& cell : cells) {
     const std::string status = existingStatus(cell.resultPath);
     const json result = status == "ok" || status == "failed" ? readResult(cell.resultPath) : json();
     learn(cell, result);
-    // Other work on the machine inflates times (simulated cache counts are immune to it).
-    const bool rerunForLoad = status == "ok" && a.rerunLoaded >= 0 && cell.run.counters != "cachegrind" &&
-                              startLoad(result) > a.rerunLoaded;
-    loaded += rerunForLoad && !a.force;
-    const bool isDone = (status == "ok" && !rerunForLoad) || (status == "failed" && !a.retryFailed);
+    // Another process on the cell's CPU inflates its times (simulated cache counts are immune to it).
+    const bool rerunForContention = status == "ok" && a.rerunContended && cell.run.counters != "cachegrind" &&
+                                    contention(result) > kContendedAbove;
+    contended += rerunForContention && !a.force;
+    const bool isDone = (status == "ok" && !rerunForContention) || (status == "failed" && !a.retryFailed);
     if (status == "failed" && isDone && !a.force && cell.skipReason.empty()) ++failedEarlier;
     if (!cell.skipReason.empty()) {
       ++skipped;
@@ -300,7 +333,7 @@ int runMatrix(const MatrixArgs& a) {
   }
   std::cerr << "matrix " << c.name << ": " << cells.size() << " cells, " << done << " already done, " << skipped
             << " skipped, " << todo.size() << " to run";
-  if (loaded > 0) std::cerr << " (" << loaded << " of them measured at a load average above " << a.rerunLoaded << ")";
+  if (contended > 0) std::cerr << " (" << contended << " of them measured while another process shared their CPU)";
   std::cerr << "\n";
   if (a.dryRun) {
     for (const MatrixCell* cell : todo) std::cerr << "  " << cell->key << "\n";
@@ -442,10 +475,9 @@ void addMatrixCommand(CLI::App& root, CommandList& commands) {
   app->add_flag("--force", args->force, "Rerun cells that are already done");
   app->add_flag("--retry-failed", args->retryFailed, "Rerun cells recorded as failed");
   app->add_flag("--dry-run", args->dryRun, "List the cells that would run");
-  app->add_option("--rerun-loaded", args->rerunLoaded,
-                  "Rerun done cells whose run started at a 1-minute load average above LOAD (other work on the "
-                  "machine inflated their times; cachegrind cells are kept)")
-      ->check(CLI::NonNegativeNumber);
+  app->add_flag("--rerun-contended", args->rerunContended,
+                "Rerun done one-thread cells whose median frame took over 2% longer on the wall clock than on "
+                "the CPU (another process shared their CPU; cachegrind cells are kept)");
   commands.emplace_back(app, [args]() { return runMatrix(*args); });
 }
 

@@ -518,19 +518,27 @@ TEST_F(HarnessTest, TinyMatrixWritesEveryFieldAndARerunSkipsDoneCells) {
   ASSERT_TRUE(forced.ok());
   EXPECT_NE(forced.outputTail.find("1 to run"), std::string::npos) << forced.outputTail;
 
-  // A cell measured while the machine was busy runs again; the others stay.
+  // A cell whose frames waited for their CPU runs again; the others stay.
   ASSERT_GE(cells.size(), 2u);
-  json busy = readJson(cells[1].resultPath);
-  busy["context"]["loadAverage1m"] = 99.0;
-  std::ofstream(cells[1].resultPath) << busy.dump(2);
+  json shared = readJson(cells[1].resultPath);
+  ASSERT_EQ(shared["threads"], 1);
+  json& wall = shared["renderSeconds"]["all"];
+  const json& cpu = shared["renderCpuSeconds"]["all"];
+  ASSERT_FALSE(wall.empty());
+  for (std::size_t i = 0; i < wall.size(); ++i) wall[i] = 2 * cpu[i].get<double>() + 0.01;
+  std::ofstream(cells[1].resultPath) << shared.dump(2);
   const auto quiet = fs::last_write_time(cells[0].resultPath);
-  const ChildResult reloaded = matrix(config, {"--rerun-loaded", "50"});
-  ASSERT_TRUE(reloaded.ok()) << reloaded.outputTail;
-  EXPECT_NE(reloaded.outputTail.find("1 to run (1 of them measured at a load average above 50)"), std::string::npos)
-      << reloaded.outputTail;
-  EXPECT_LT(readJson(cells[1].resultPath)["context"]["loadAverage1m"].get<double>(), 99.0);
+  const ChildResult kept = matrix(config);
+  ASSERT_TRUE(kept.ok()) << kept.outputTail;
+  EXPECT_NE(kept.outputTail.find("0 to run"), std::string::npos) << "only asked for: " << kept.outputTail;
+  const ChildResult rerun = matrix(config, {"--rerun-contended"});
+  ASSERT_TRUE(rerun.ok()) << rerun.outputTail;
+  EXPECT_NE(rerun.outputTail.find("1 to run (1 of them measured while another process shared their CPU)"),
+            std::string::npos)
+      << rerun.outputTail;
+  const json again = readJson(cells[1].resultPath);
+  EXPECT_LT(again["renderSeconds"]["all"][0].get<double>(), 2 * again["renderCpuSeconds"]["all"][0].get<double>());
   EXPECT_EQ(fs::last_write_time(cells[0].resultPath), quiet);
-  EXPECT_FALSE(matrix(config, {"--rerun-loaded", "-1"}).ok());
 }
 
 TEST(PerfCounters, ReportCarriesNumbersOnlyWhenAvailable) {

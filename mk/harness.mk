@@ -4,12 +4,13 @@
 #   make reproduce-tables MEDIUM=1 512^2 to 2048^2 on Blunt, SPX and Post (harness/medium.json): ~30 min
 #   make bench                     umvr-bench (Google Benchmark) on datasets/data or built-in meshes
 # A rerun skips the cells already in results/raw/<config>/ (FORCE=1 reruns them;
-# RERUN_LOADED=1.5 reruns those that started at a 1-minute load average above 1.5).
+# RERUN_CONTENDED=1 reruns those whose median frame took over 2% longer on the wall clock than
+# on the CPU: another process shared their CPU).
 # QUICK=1 and MEDIUM=1 write their tables apart (results/quick/, results/medium/) and leave
 # the algorithm READMEs alone, so that trying them never overwrites the full tables.
 MATRIX_NAME   = $(if $(QUICK),quick,$(if $(MEDIUM),medium,paper))
 MATRIX_CONFIG = harness/$(MATRIX_NAME).json
-MATRIX_FLAGS  = $(if $(FORCE),--force,) $(if $(RERUN_LOADED),--rerun-loaded $(RERUN_LOADED),)
+MATRIX_FLAGS  = $(if $(FORCE),--force,) $(if $(RERUN_CONTENDED),--rerun-contended,)
 TABLES_DIR    = $(if $(filter paper,$(MATRIX_NAME)),results,results/$(MATRIX_NAME))
 
 .PHONY: reproduce-tables bench

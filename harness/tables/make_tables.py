@@ -57,28 +57,38 @@ def render_cpu_median(j):
     return j["renderCpuSeconds"]["median"] if "renderCpuSeconds" in j else None
 
 
-# A run that started while other work held the cores: its times are inflated. The matrix's own
-# previous cell leaves a 1-minute load of about 1 on its own.
-LOADED_ABOVE = 1.5
-LOADED_MARK = "‡"
+# A one-thread run whose median frame took this much longer on the wall clock than on the CPU:
+# another process shared its CPU and its wall times are inflated. The same threshold as
+# kContendedAbove in harness/matrix_command.cpp, which reruns such cells (RERUN_CONTENDED=1).
+CONTENDED_ABOVE = 0.02
+CONTENDED_MARK = "‡"
 
 
-def start_load(j):
-    return j.get("context", {}).get("loadAverage1m", 0.0)
+def contention(j):
+    """The median frame's wall time beyond its CPU time, as a fraction of the CPU time, less 5 ms
+    of scheduler noise (0 for runs of more threads or without frames)."""
+    if j.get("threads") != 1 or "renderSeconds" not in j or "renderCpuSeconds" not in j:
+        return 0.0
+    wall, cpu = j["renderSeconds"].get("all", []), j["renderCpuSeconds"].get("all", [])
+    if not wall or len(wall) != len(cpu):
+        return 0.0
+    excess = sorted(max(0.0, w - c - 0.005) / c if c > 0 else 0.0 for w, c in zip(wall, cpu))
+    return excess[len(excess) // 2]
 
 
-def loaded_mark(run):
-    return LOADED_MARK if run and run["status"] == "ok" and start_load(run["json"]) > LOADED_ABOVE else ""
+def contended_mark(run):
+    return CONTENDED_MARK if run and run["status"] == "ok" and contention(run["json"]) > CONTENDED_ABOVE else ""
 
 
-def loaded_note(runs):
-    busy = [r for r in runs if loaded_mark(r) and not r["cachegrind"]]
-    if not busy:
+def contended_note(runs):
+    shared = [r for r in runs if contended_mark(r) and not r["cachegrind"]]
+    if not shared:
         return []
-    worst = max(start_load(r["json"]) for r in busy)
-    return ["", f"{LOADED_MARK}: {len(busy)} of the runs started at a 1-minute load average above {LOADED_ABOVE:g} "
-            f"(up to {worst:.1f}): other work shared the cores and their times are inflated. "
-            f"`make reproduce-tables RERUN_LOADED={LOADED_ABOVE:g}` measures them again."]
+    worst = max(contention(r["json"]) for r in shared)
+    return ["", f"{CONTENDED_MARK}: in {len(shared)} of the runs the median frame took more than "
+            f"{CONTENDED_ABOVE:.0%} longer on the wall clock than on the CPU (up to {worst:.0%}): another process "
+            "shared the run's CPU and its wall time is inflated (its CPU time much less so). "
+            "`make reproduce-tables RERUN_CONTENDED=1` measures them again."]
 
 
 def ratio_table(runs, value_fn, unit_name, unit_fmt, measure, paper, mark=lambda run: ""):
@@ -182,11 +192,11 @@ def table3(runs, raw_dir, paper):
               "(`cpuChoice` in each raw result; ARCHITECTURE.md §5: a virtual machine may serve its CPUs at "
               "different speeds).", ""]
     L += ["## Render, wall clock (median)", ""] + ratio_table(runs, render_median, "s", lambda v: f"{v:.3f}",
-                                                             "time", paper, loaded_mark)
+                                                             "time", paper, contended_mark)
     L += ["", "## Render, process CPU time (median)", ""] + ratio_table(runs, render_cpu_median, "s",
                                                                         lambda v: f"{v:.3f}", "time", paper,
-                                                                        loaded_mark)
-    L += loaded_note(runs)
+                                                                        contended_mark)
+    L += contended_note(runs)
     L += ["", "## Prepare", ""] + ratio_table(runs, lambda j: j["prepareSeconds"], "s", lambda v: f"{v:.3f}",
                                               None, None)
     return L + failures(runs)
