@@ -435,5 +435,49 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsThatSharedTheirCpu) {
   EXPECT_EQ(table2.find("‡"), std::string::npos) << table2;
 }
 
+// make peer-table runs for hours: a rerun takes the rows of the run before instead of measuring
+// them again, and a renderer that did not end in the time allowed at one size is not tried at
+// the larger sizes of that dataset.
+TEST(ScriptsOnResults, PeerTableRerunKeepsItsRowsAndSkipsWhatTimedOut) {
+  if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  if (!fs::exists(umvrBinary())) GTEST_SKIP() << "umvr not built at " << umvrBinary();
+  const fs::path dir = fs::temp_directory_path() / ("umvr-peer-table-" + std::to_string(::getpid()));
+  auto peerTable = [&](const std::string& sub, const std::string& extra) {
+    return runShell("/usr/bin/python3 " + (sourceDir() / "harness/tables/peer_table.py").string() + " --umvr " +
+                    umvrBinary().string() + " --datasets default --algorithms vfray --peers --repeat 1 --results " +
+                    (dir / sub).string() + " --work " + (dir / sub / "work").string() + " " + extra);
+  };
+  auto rows = [&](const std::string& sub) {
+    return nlohmann::json::parse(readText(dir / sub / "peers.json"))["rows"];
+  };
+  const Result first = peerTable("a", "--sizes 16");
+  ASSERT_EQ(first.status, 0) << first.output;
+  const nlohmann::json before = rows("a");
+  ASSERT_EQ(before.size(), 1u) << before.dump();
+  EXPECT_EQ(before[0]["status"], "ok");
+  const Result again = peerTable("a", "--sizes 16");
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_NE(again.output.find("default-16: done in an earlier run"), std::string::npos) << again.output;
+  EXPECT_EQ(rows("a")[0]["renderSeconds"], before[0]["renderSeconds"]) << "the row was not measured again";
+  const Result forced = peerTable("a", "--sizes 16 --force");
+  ASSERT_EQ(forced.status, 0) << forced.output;
+  EXPECT_EQ(forced.output.find("done in an earlier run"), std::string::npos) << forced.output;
+
+  // No frame ends in a millisecond: 16² times out, 32² is not tried, and a rerun keeps both.
+  const Result slow = peerTable("b", "--sizes 32 16 --timeout 0.001");
+  ASSERT_EQ(slow.status, 0) << slow.output;
+  const nlohmann::json timedOut = rows("b");
+  ASSERT_EQ(timedOut.size(), 2u) << timedOut.dump();
+  EXPECT_EQ(timedOut[0]["size"], 16);
+  EXPECT_EQ(timedOut[0]["status"].get<std::string>().rfind("hang", 0), 0u) << timedOut[0].dump();
+  EXPECT_EQ(timedOut[1]["size"], 32);
+  EXPECT_EQ(timedOut[1]["status"], "skipped: did not end in 0.001 s at 16²") << timedOut[1].dump();
+  const Result slowAgain = peerTable("b", "--sizes 16 32 --timeout 0.001");
+  ASSERT_EQ(slowAgain.status, 0) << slowAgain.output;
+  EXPECT_NE(slowAgain.output.find("default-32: done in an earlier run"), std::string::npos) << slowAgain.output;
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+}
+
 }  // namespace
 }  // namespace umvr

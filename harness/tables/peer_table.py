@@ -37,12 +37,14 @@ def main():
     ap.add_argument("--sizes", nargs="+", type=int, default=[512, 1024, 2048])
     ap.add_argument("--algorithms", nargs="*", default=["vfray", "bunyk", "zsweep"],
                     help="our renderers measured in the same run, for comparison")
+    ap.add_argument("--peers", nargs="*", default=PEERS, choices=PEERS, help="the VTK peers measured")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--timeout", type=float, default=1800, help="seconds allowed for one run")
     ap.add_argument("--reference-threads", type=int, default=2, help="the reference image does not depend on it")
     ap.add_argument("--note", default="", help="a line for the table's header (e.g. the machine's load)")
     ap.add_argument("--work", default=str(SOURCE_DIR / "build" / "peer-table"))
     ap.add_argument("--results", default=str(SOURCE_DIR / "results"))
+    ap.add_argument("--force", action="store_true", help="measure again the rows already in results/peers.json")
     args = ap.parse_args()
     try:
         umvr = umvr_binary(args.umvr)
@@ -52,11 +54,15 @@ def main():
         if not datasets:
             raise AccuracyError("none of the datasets is built (run `make datasets`)")
         results, work = Path(args.results), Path(args.work)
-        report = {"context": context_line(umvr), "note": args.note, "repeat": args.repeat, "rows": []}
-        # The table is rewritten after every cell, so that an interrupted run keeps what it measured.
+        context = context_line(umvr)
+        done = {} if args.force else earlier_rows(results / "peers.json", args.repeat)
+        report = {"context": context, "note": args.note, "repeat": args.repeat, "rows": []}
+        # The table is rewritten after every cell, so that an interrupted run keeps what it
+        # measured, and a rerun takes the rows it finds there instead of measuring them again.
         for ds in datasets:
-            for size in args.sizes:
-                report["rows"] += measure_cell(umvr, ds, size, args, work, results, notes)
+            for size in sorted(args.sizes):
+                report["rows"] += measure_cell(umvr, ds, size, args, work, results, notes, done, report["rows"],
+                                               context)
                 report["notes"] = notes.lines
                 write_atomic(results / "peers.json", json.dumps(report, indent=2) + "\n")
                 write_atomic(results / "peers.md", markdown(report, args))
@@ -65,8 +71,46 @@ def main():
         fail(str(e))
 
 
-def measure_cell(umvr, ds, size, args, work, results, notes):
+def earlier_rows(path, repeat):
+    """The rows of an earlier run with the same repeat count, by (dataset, size, algorithm):
+    those that ended (ok, or not run for a reason that a rerun would meet again)."""
+    try:
+        old = json.loads(Path(path).read_text())
+    except (OSError, json.JSONDecodeError):
+        return {}
+    if old.get("repeat") != repeat:
+        return {}
+    return {(r["dataset"], r["size"], r["algorithm"]): r for r in old.get("rows", [])
+            if r.get("status") == "ok" or str(r.get("status", "")).startswith(("hang", "skipped"))}
+
+
+def too_slow_before(rows, dataset, size, algo):
+    """A smaller image of the same dataset that this renderer did not finish in the time allowed."""
+    for r in rows:
+        if (r["dataset"], r["algorithm"]) == (dataset, algo) and r["size"] < size and \
+                str(r["status"]).startswith(("hang", "skipped")):
+            return r["size"]
+    return None
+
+
+def measure_cell(umvr, ds, size, args, work, results, notes, done, earlier, context):
     cell = f"{ds.name}-{size}"
+    algos = args.algorithms + args.peers
+    rows, todo = [], []
+    for algo in algos:
+        slow = too_slow_before(earlier, ds.name, size, algo)
+        if (ds.name, size, algo) in done:
+            rows.append(done[(ds.name, size, algo)])
+        elif slow is not None:
+            rows.append({"dataset": ds.name, "size": size, "algorithm": algo, "peer": algo in PEERS,
+                         "status": f"skipped: did not end in {args.timeout:g} s at {slow}²", "vtkWarnings": None,
+                         "measuredWith": context})
+        else:
+            rows.append(None)
+            todo.append(algo)
+    if not todo:
+        print(f"peer-table: {cell}: done in an earlier run", file=sys.stderr)
+        return rows
     cell_work, images = work / cell, results / "images" / "peers" / cell
     images.mkdir(parents=True, exist_ok=True)
     ref_img = cell_work / "reference.exr"
@@ -76,14 +120,13 @@ def measure_cell(umvr, ds, size, args, work, results, notes):
         notes.add(f"{cell}: reference failed ({ref.status}); errors not computed")
     elif to_png(ref_img, images / "reference.png") is False:
         notes.add("oiiotool missing (openimageio-tools): no PNGs for the gallery")
-    rows = []
-    for algo in args.algorithms + PEERS:
+    for algo in todo:
         img = cell_work / f"{algo}.exr"
         raw = results / "peers" / "raw" / cell / f"{algo}.json"
         raw.parent.mkdir(parents=True, exist_ok=True)
         r, med, _ = measure(umvr, algo, ds.name, ds.args, size, img, raw, "exact", (), args.repeat, args.timeout)
         row = {"dataset": ds.name, "size": size, "algorithm": algo, "peer": algo in PEERS, "status": r.status,
-               "vtkWarnings": warnings_in(r.stderr) if algo in PEERS else None}
+               "vtkWarnings": warnings_in(r.stderr) if algo in PEERS else None, "measuredWith": context}
         if r.ok:
             j = r.stats
             row.update({"renderSeconds": med, "renderCpuSeconds": j["renderCpuSeconds"]["median"],
@@ -99,7 +142,7 @@ def measure_cell(umvr, ds, size, args, work, results, notes):
             row["stderrTail"] = r.stderr.splitlines()[-5:]
             notes.add(f"{cell} {algo}: {r.status}")
         print(f"peer-table: {cell} {algo}: {r.status}" + (f", render {med:.3f} s" if r.ok else ""), file=sys.stderr)
-        rows.append(row)
+        rows[algos.index(algo)] = row
     return rows
 
 
@@ -111,7 +154,8 @@ def markdown(report, args):
     out = ["# The VTK peers beside our renderers", "",
            "Generated by `make peer-table` (harness/tables/peer_table.py); every number is in",
            "results/peers.json, raw `umvr run` results under results/peers/raw/. Do not edit by hand.", "",
-           f"- Build and machine: {report['context']}",
+           "- Build and machine: " + "; ".join(sorted({r.get("measuredWith", report["context"])
+                                                      for r in report["rows"]})),
            f"- One thread, {report['repeat']} frames per run (median), the default view and transfer function of "
            "each dataset; ours with `--integrator exact`, the peers with VTK's "
            "vtkUnstructuredGridLinearRayIntegrator (peers/vtk/README.md lists how they differ).",
