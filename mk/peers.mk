@@ -2,16 +2,21 @@
 # beside our renderers. umvr-vtk-peer is built with `make build` when CMake finds VTK.
 #   make peer-table                the peer table (results/peers.md) for Blunt, SPX, Post at 512^2-2048^2
 #   make peer-table PEER_SIZES=512 one size only
+# A rerun takes the rows already in results/peers.json (PEER_FORCE=1 measures them again).
 # Variables: PEER_DATASETS="blunt spx post", PEER_ALGORITHMS="vfray bunyk zsweep" (ours, measured
-# in the same run), PEER_NOTE="..." (a line for the table's header), NO_DATA=1.
+# in the same run), PEER_REPEAT=1 (frames after the first; VTK's ZSweep takes minutes for one),
+# PEER_TIMEOUT=1800 (seconds for one run), PEER_NOTE="..." (a line for the table's header), NO_DATA=1.
 PEER_SIZES      ?= 512 1024 2048
 PEER_DATASETS   ?= blunt spx post
 PEER_ALGORITHMS ?= vfray bunyk zsweep
+PEER_REPEAT     ?= 1
+PEER_TIMEOUT    ?= 1800
 
 .PHONY: peer-table
 
 peer-table: build accuracy-data
 	@test -x $(BUILD)/bin/umvr-vtk-peer || { echo "peer-table: $(BUILD)/bin/umvr-vtk-peer is not built (needs libvtk9-dev: make deps, then make build)"; exit 1; }
 	$(ACC_UMVR) $(PY) harness/tables/peer_table.py --sizes $(PEER_SIZES) --datasets $(PEER_DATASETS) \
-	  --algorithms $(PEER_ALGORITHMS) $(if $(PEER_NOTE),--note "$(PEER_NOTE)")
+	  --algorithms $(PEER_ALGORITHMS) --repeat $(PEER_REPEAT) --timeout $(PEER_TIMEOUT) \
+	  $(if $(PEER_FORCE),--force) $(if $(PEER_NOTE),--note "$(PEER_NOTE)")
 	$(PY) plots/plot_peer_gallery.py
