@@ -186,11 +186,15 @@ def table3(runs, raw_dir, paper):
           "the others as % of VF-Ray's time. Preprocessing (`prepare`) is timed apart below.", ""]
     L += ["The wall clock counts the time other processes held the cores; on a shared machine the process CPU "
           "time of the render (all its threads) is the steadier figure, so both are given.", ""]
-    pinned = [r for r in runs if r["status"] == "ok" and r["json"].get("cpuChoice", {}).get("pinned")]
-    if pinned:
+    ok = [r for r in runs if r["status"] == "ok"]
+    pinned = [r for r in ok if r["json"].get("cpuChoice", {}).get("pinned")]
+    # A matrix started under `taskset -c K` (its other CPU left to other work) has one CPU to run on.
+    one_cpu = [r for r in ok if r not in pinned and len(r["json"].get("context", {}).get("cpuAffinity", [])) == 1]
+    if pinned or one_cpu:
         L += [f"{len(pinned)} of the runs ran pinned to the CPU that a probe just before each found fastest "
-              "(`cpuChoice` in each raw result; ARCHITECTURE.md §5: a virtual machine may serve its CPUs at "
-              "different speeds).", ""]
+              f"(`cpuChoice` in each raw result), {len(one_cpu)} on the one CPU the matrix was allowed "
+              "(`context.cpuAffinity`); ARCHITECTURE.md §5: a virtual machine may serve its CPUs at different "
+              "speeds.", ""]
     L += ["## Render, wall clock (median)", ""] + ratio_table(runs, render_median, "s", lambda v: f"{v:.3f}",
                                                              "time", paper, contended_mark)
     L += ["", "## Render, process CPU time (median)", ""] + ratio_table(runs, render_cpu_median, "s",
