@@ -1,6 +1,7 @@
 #include "child_process.h"
 
 #include <fcntl.h>
+#include <malloc.h>
 #include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -186,6 +187,14 @@ std::uint64_t selfPeakRssBytes() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return std::uint64_t(u.ru_maxrss) * 1024;
+}
+
+bool resetPeakRss() {
+  malloc_trim(0);
+  std::ofstream refs("/proc/self/clear_refs");
+  refs << "5";
+  refs.flush();
+  return bool(refs);
 }
 
 }  // namespace umvr

@@ -49,4 +49,12 @@ std::string selfExecutable();
 // This process's own peak RSS (getrusage RUSAGE_SELF): informational only.
 std::uint64_t selfPeakRssBytes();
 
+// Return the heap's free memory to the system (malloc_trim) and start the peak RSS again from
+// the resident set now (Linux: "5" written to /proc/self/clear_refs); the peak that wait4 and
+// getrusage report after it is the peak since. False when the kernel refused the reset.
+// Called by `umvr run` once the mesh is loaded: a loader's transient buffers (SPX: 298 MB of
+// peak against the much smaller mesh it keeps) would otherwise set the peak of every run, and
+// a run's peak minus its load-only baseline would measure nothing of what it renders.
+bool resetPeakRss();
+
 }  // namespace umvr

@@ -15,6 +15,12 @@ nlohmann::json toJson(const FrameStats& stats);
 nlohmann::json toJson(const MemoryReport& report);
 nlohmann::json toJson(const CountingResource& resource);
 nlohmann::json toJson(const MeshInfo& info);
+// How `umvr run` measures, written into every result as "measurementProtocol"; the matrix
+// measures again an ok cell of an older protocol (its numbers mean something else).
+//   1  (no field) peak RSS from the process start, the loader's transient buffers included
+//   2  peak RSS from the moment the mesh was loaded (resetPeakRss, child_process.h)
+constexpr int kMeasurementProtocol = 2;
+
 // git sha, compiler, flags, build type, CPU model, host.
 nlohmann::json buildContext();
 const char* gitSha();

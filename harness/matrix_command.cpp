@@ -208,7 +208,8 @@ std::optional<std::uint64_t> reusableBaseline(const std::string& path) {
   if (!f) return std::nullopt;
   try {
     const json j = json::parse(f);
-    if (j.value("status", "") == "ok" && j.contains("rss") && j["rss"].is_object() &&
+    if (j.value("status", "") == "ok" && j.value("measurementProtocol", 1) == kMeasurementProtocol &&
+        j.contains("rss") && j["rss"].is_object() &&
         j["rss"].contains("peakBytes") && j["rss"]["peakBytes"].is_number_unsigned())
       return j["rss"]["peakBytes"].get<std::uint64_t>();
   } catch (const json::exception&) {
@@ -263,7 +264,10 @@ Outcome runMeasured(const MatrixConfig& c, RunArgs run, const std::string& resul
   }
   j["cell"] = cell;
   j["child"] = childJson(r, argv);
-  j["rss"] = {{"peakBytes", r.peakRssBytes}, {"source", "wait4 ru_maxrss of the child"}};
+  j["rss"] = {{"peakBytes", r.peakRssBytes},
+              {"source", j.value("peakRssResetAfterLoad", false)
+                             ? "wait4 ru_maxrss of the child, from the moment its mesh was loaded"
+                             : "wait4 ru_maxrss of the child"}};
   j["limits"] = {{"timeLimitSeconds", limits.timeLimitSeconds}, {"memoryLimitBytes", limits.memoryLimitBytes}};
   j["cpuChoice"] = cpuChoice;
   out.result = std::move(j);
@@ -303,7 +307,7 @@ int runMatrix(const MatrixArgs& a) {
       p = std::min(p, e.pixels);
     }
   };
-  std::size_t contended = 0;
+  std::size_t contended = 0, oldProtocols = 0;
   for (auto& cell : cells) {
     const std::string status = existingStatus(cell.resultPath);
     const json result = status == "ok" || status == "failed" ? readResult(cell.resultPath) : json();
@@ -312,7 +316,11 @@ int runMatrix(const MatrixArgs& a) {
     const bool rerunForContention = status == "ok" && a.rerunContended && cell.run.counters != "cachegrind" &&
                                     contention(result) > kContendedAbove;
     contended += rerunForContention && !a.force;
-    const bool isDone = (status == "ok" && !rerunForContention) || (status == "failed" && !a.retryFailed);
+    // A cell measured the way an older umvr measured is measured again (json_report.h).
+    const bool oldProtocol = status == "ok" && cell.run.counters != "cachegrind" && result.is_object() &&
+                             result.value("measurementProtocol", 1) != kMeasurementProtocol;
+    oldProtocols += oldProtocol && !a.force;
+    const bool isDone = (status == "ok" && !rerunForContention && !oldProtocol) || (status == "failed" && !a.retryFailed);
     if (status == "failed" && isDone && !a.force && cell.skipReason.empty()) ++failedEarlier;
     if (!cell.skipReason.empty()) {
       ++skipped;
@@ -334,6 +342,8 @@ int runMatrix(const MatrixArgs& a) {
   std::cerr << "matrix " << c.name << ": " << cells.size() << " cells, " << done << " already done, " << skipped
             << " skipped, " << todo.size() << " to run";
   if (contended > 0) std::cerr << " (" << contended << " of them measured while another process shared their CPU)";
+  if (oldProtocols > 0)
+    std::cerr << " (" << oldProtocols << " of them measured by an older protocol than " << kMeasurementProtocol << ")";
   std::cerr << "\n";
   if (a.dryRun) {
     for (const MatrixCell* cell : todo) std::cerr << "  " << cell->key << "\n";

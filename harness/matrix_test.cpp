@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -19,6 +20,7 @@
 #include "cachegrind.h"
 #include "child_process.h"
 #include "cpu_choice.h"
+#include "json_report.h"
 #include "matrix_config.h"
 #include "perf_counters.h"
 
@@ -115,6 +117,26 @@ class HarnessTest : public ::testing::Test {
   }
   fs::path dir_;
 };
+
+// A peak set before the reset (a loader's transient buffers) is forgotten; one set after it
+// counts. Pages from mmap leave the resident set at munmap, whatever the allocator does.
+TEST(ResetPeakRss, ForgetsThePeakBeforeItAndCountsTheOneAfter) {
+  const std::size_t bytes = 256u << 20;
+  auto touch = [&]() {
+    void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    EXPECT_NE(p, MAP_FAILED);
+    if (p == MAP_FAILED) return;
+    for (std::size_t i = 0; i < bytes; i += 4096) static_cast<volatile char*>(p)[i] = 1;
+    ::munmap(p, bytes);
+  };
+  touch();
+  const std::uint64_t before = selfPeakRssBytes();
+  ASSERT_TRUE(resetPeakRss()) << "this kernel does not reset the peak (/proc/self/clear_refs)";
+  const std::uint64_t reset = selfPeakRssBytes();
+  EXPECT_LT(reset + bytes / 2, before) << "the transient's peak was kept";
+  touch();
+  EXPECT_GT(selfPeakRssBytes(), reset + bytes / 2) << "the peak after the reset was not counted";
+}
 
 TEST_F(HarnessTest, KnownAllocationSeenByWait4RssAndHeapCounter) {
   // Large enough that the ~7 MB by which a small process's ru_maxrss exceeds its steady RSS on
@@ -518,15 +540,20 @@ TEST_F(HarnessTest, TinyMatrixWritesEveryFieldAndARerunSkipsDoneCells) {
   ASSERT_TRUE(forced.ok());
   EXPECT_NE(forced.outputTail.find("1 to run"), std::string::npos) << forced.outputTail;
 
-  // A cell whose frames waited for their CPU runs again; the others stay.
+  // A cell whose frames waited for their CPU runs again; the others stay. The test's own
+  // machine may be busy: every cell's wall times are set from its CPU times, once at 1× and
+  // for the one cell at 2×.
   ASSERT_GE(cells.size(), 2u);
-  json shared = readJson(cells[1].resultPath);
-  ASSERT_EQ(shared["threads"], 1);
-  json& wall = shared["renderSeconds"]["all"];
-  const json& cpu = shared["renderCpuSeconds"]["all"];
-  ASSERT_FALSE(wall.empty());
-  for (std::size_t i = 0; i < wall.size(); ++i) wall[i] = 2 * cpu[i].get<double>() + 0.01;
-  std::ofstream(cells[1].resultPath) << shared.dump(2);
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    json j = readJson(cells[k].resultPath);
+    if (!j.contains("renderSeconds")) continue;
+    ASSERT_EQ(j["threads"], 1);
+    json& wall = j["renderSeconds"]["all"];
+    const json& cpu = j["renderCpuSeconds"]["all"];
+    ASSERT_FALSE(wall.empty());
+    for (std::size_t i = 0; i < wall.size(); ++i) wall[i] = (k == 1 ? 2 : 1) * cpu[i].get<double>() + (k == 1 ? 0.01 : 0);
+    std::ofstream(cells[k].resultPath) << j.dump(2);
+  }
   const auto quiet = fs::last_write_time(cells[0].resultPath);
   const ChildResult kept = matrix(config);
   ASSERT_TRUE(kept.ok()) << kept.outputTail;
@@ -539,6 +566,18 @@ TEST_F(HarnessTest, TinyMatrixWritesEveryFieldAndARerunSkipsDoneCells) {
   const json again = readJson(cells[1].resultPath);
   EXPECT_LT(again["renderSeconds"]["all"][0].get<double>(), 2 * again["renderCpuSeconds"]["all"][0].get<double>());
   EXPECT_EQ(fs::last_write_time(cells[0].resultPath), quiet);
+
+  // A cell that an older umvr measured, by another protocol, is measured again.
+  EXPECT_EQ(again["measurementProtocol"], kMeasurementProtocol);
+  EXPECT_EQ(again["peakRssResetAfterLoad"], true);
+  json old = readJson(cells[0].resultPath);
+  old.erase("measurementProtocol");
+  std::ofstream(cells[0].resultPath) << old.dump(2);
+  const ChildResult remeasured = matrix(config);
+  ASSERT_TRUE(remeasured.ok()) << remeasured.outputTail;
+  EXPECT_NE(remeasured.outputTail.find("1 to run (1 of them measured by an older protocol than 2)"), std::string::npos)
+      << remeasured.outputTail;
+  EXPECT_EQ(readJson(cells[0].resultPath)["measurementProtocol"], kMeasurementProtocol);
 }
 
 TEST(PerfCounters, ReportCarriesNumbersOnlyWhenAvailable) {

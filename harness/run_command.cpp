@@ -94,10 +94,14 @@ int runOne(const RunArgs& a) {
   const auto tLoad = Clock::now();
   const Mesh mesh = loadSceneMesh(a.scene);
   const double loadSeconds = secondsSince(tLoad);
+  // From here the peak RSS is the mesh kept plus what prepare and the frames add.
+  const bool peakRssReset = resetPeakRss();
   nlohmann::json j = baseResult(a);
   j["dataset"] = a.dataset.empty() ? mesh.label : a.dataset;
   j["mesh"] = meshJson(mesh);
   j["loadSeconds"] = loadSeconds;
+  j["measurementProtocol"] = kMeasurementProtocol;
+  j["peakRssResetAfterLoad"] = peakRssReset;
   if (a.loadOnly) {
     j["loadOnly"] = true;
     j["selfPeakRssBytes"] = selfPeakRssBytes();

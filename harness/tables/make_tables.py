@@ -41,6 +41,10 @@ def heap_bytes(j):
 
 
 def rss_above(j):
+    # Before measurement protocol 2 (harness/json_report.h) the peak RSS of a run and of its
+    # baseline included the loader's transient buffers, which set both peaks: no difference.
+    if j.get("measurementProtocol", 1) < 2:
+        return None
     return j["rss"].get("aboveBaselineBytes")
 
 
@@ -160,7 +164,9 @@ def table2(runs, raw_dir, paper):
           "", "- **peak heap**: the peak of the algorithm's `CountingResource` over prepare and the frames "
           "(every structure it builds; the image buffer is not in it);",
           "- **peak RSS above the load-only baseline**: `wait4` ru_maxrss of the run's process minus that of a "
-          "process that only loads the same mesh (includes the image buffer, allocator slack and stacks);",
+          "process that only loads the same mesh, both from the moment the mesh is loaded (the loader's "
+          "transient buffers returned and the peak reset; `—` for runs measured before that); it includes the "
+          "image buffer, allocator slack and stacks;",
           "- the same minus the image buffer (float RGBA, 16 B per pixel).", "",
           "RSS differences are accurate to a few MB (a small process's ru_maxrss on this machine is ~7 MB above "
           "its steady RSS because of shared-library start-up), so small heaps read as 0% there.", ""]
