@@ -450,11 +450,19 @@ TEST(ScriptsOnResults, PeerTableRerunKeepsItsRowsAndSkipsWhatTimedOut) {
   auto rows = [&](const std::string& sub) {
     return nlohmann::json::parse(readText(dir / sub / "peers.json"))["rows"];
   };
+  // The test's own machine may be busy: a row's wall time is set from its CPU time.
+  auto setWall = [&](const std::string& sub, double wallPerCpu) {
+    nlohmann::json report = nlohmann::json::parse(readText(dir / sub / "peers.json"));
+    nlohmann::json& row = report["rows"][0];
+    row["renderSeconds"] = wallPerCpu * row["renderCpuSeconds"].get<double>() + (wallPerCpu > 1 ? 0.01 : 0.0);
+    std::ofstream(dir / sub / "peers.json") << report.dump(2);
+  };
   const Result first = peerTable("a", "--sizes 16");
   ASSERT_EQ(first.status, 0) << first.output;
+  ASSERT_EQ(rows("a").size(), 1u) << rows("a").dump();
+  EXPECT_EQ(rows("a")[0]["status"], "ok");
+  setWall("a", 1);
   const nlohmann::json before = rows("a");
-  ASSERT_EQ(before.size(), 1u) << before.dump();
-  EXPECT_EQ(before[0]["status"], "ok");
   const Result again = peerTable("a", "--sizes 16");
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_NE(again.output.find("default-16: done in an earlier run"), std::string::npos) << again.output;
@@ -462,6 +470,11 @@ TEST(ScriptsOnResults, PeerTableRerunKeepsItsRowsAndSkipsWhatTimedOut) {
   const Result forced = peerTable("a", "--sizes 16 --force");
   ASSERT_EQ(forced.status, 0) << forced.output;
   EXPECT_EQ(forced.output.find("done in an earlier run"), std::string::npos) << forced.output;
+  // A row of ours whose frame waited for its CPU is measured again.
+  setWall("a", 3);
+  const Result shared = peerTable("a", "--sizes 16");
+  ASSERT_EQ(shared.status, 0) << shared.output;
+  EXPECT_EQ(shared.output.find("done in an earlier run"), std::string::npos) << shared.output;
 
   // No frame ends in a millisecond: 16² times out, 32² is not tried, and a rerun keeps both.
   const Result slow = peerTable("b", "--sizes 32 16 --timeout 0.001");

@@ -73,7 +73,8 @@ def main():
 
 def earlier_rows(path, repeat):
     """The rows of an earlier run with the same repeat count, by (dataset, size, algorithm):
-    those that ended (ok, or not run for a reason that a rerun would meet again)."""
+    those that ended (ok and not slowed by another process on their CPU, or not run for a reason
+    that a rerun would meet again)."""
     try:
         old = json.loads(Path(path).read_text())
     except (OSError, json.JSONDecodeError):
@@ -81,7 +82,17 @@ def earlier_rows(path, repeat):
     if old.get("repeat") != repeat:
         return {}
     return {(r["dataset"], r["size"], r["algorithm"]): r for r in old.get("rows", [])
-            if r.get("status") == "ok" or str(r.get("status", "")).startswith(("hang", "skipped"))}
+            if (r.get("status") == "ok" and not shared_cpu(r)) or
+            str(r.get("status", "")).startswith(("hang", "skipped"))}
+
+
+def shared_cpu(row):
+    """One of our renderers whose frame took over 2% (plus 5 ms) longer on the wall clock than on
+    the CPU: another process shared its CPU (make_tables.py's rule). The peers' frames also wait
+    for Xvfb, another process, so theirs are kept and their CPU column is the steadier one."""
+    if row.get("peer") or "renderSeconds" not in row or not row.get("renderCpuSeconds"):
+        return False
+    return row["renderSeconds"] - row["renderCpuSeconds"] - 0.005 > 0.02 * row["renderCpuSeconds"]
 
 
 def too_slow_before(rows, dataset, size, algo):
