@@ -470,7 +470,7 @@ TEST(ScriptsOnResults, PeerTableRerunKeepsItsRowsAndSkipsWhatTimedOut) {
   const Result forced = peerTable("a", "--sizes 16 --force");
   ASSERT_EQ(forced.status, 0) << forced.output;
   EXPECT_EQ(forced.output.find("done in an earlier run"), std::string::npos) << forced.output;
-  // A row of ours whose frame waited for its CPU is measured again.
+  // A row whose frame waited for its CPU is measured again.
   setWall("a", 3);
   const Result shared = peerTable("a", "--sizes 16");
   ASSERT_EQ(shared.status, 0) << shared.output;

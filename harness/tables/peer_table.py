@@ -87,12 +87,14 @@ def earlier_rows(path, repeat):
 
 
 def shared_cpu(row):
-    """One of our renderers whose frame took over 2% (plus 5 ms) longer on the wall clock than on
-    the CPU: another process shared its CPU (make_tables.py's rule). The peers' frames also wait
-    for Xvfb, another process, so theirs are kept and their CPU column is the steadier one."""
-    if row.get("peer") or "renderSeconds" not in row or not row.get("renderCpuSeconds"):
+    """A frame that took over 2% (plus 5 ms) longer on the wall clock than on the CPU: another
+    process shared its CPU (make_tables.py's rule). A peer's frame also waits for Xvfb, another
+    process, for its texture draw: for the peers the rule is 10% (on the quiet CPU of the 2-core
+    VM, VTK's Bunyk took 1.01× and its ZSweep 1.05× their CPU time at Blunt 512²)."""
+    if "renderSeconds" not in row or not row.get("renderCpuSeconds"):
         return False
-    return row["renderSeconds"] - row["renderCpuSeconds"] - 0.005 > 0.02 * row["renderCpuSeconds"]
+    limit = 0.10 if row.get("peer") else 0.02
+    return row["renderSeconds"] - row["renderCpuSeconds"] - 0.005 > limit * row["renderCpuSeconds"]
 
 
 def too_slow_before(rows, dataset, size, algo):
