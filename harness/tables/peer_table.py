@@ -188,10 +188,15 @@ def markdown(report, args):
         rss = f"{mib(r.get('peakRssBytes'))} ({mib(r.get('selfPeakRssBytes'))})" if ok else "—"
         out.append("| " + " | ".join([
             r["dataset"], f"{r['size']}²", DISPLAY.get(r["algorithm"], r["algorithm"]), r["status"],
-            fmt(r.get("renderSeconds")) if ok else "—", fmt(r.get("renderCpuSeconds")) if ok else "—",
+            (fmt(r.get("renderSeconds")) + ("‡" if shared_cpu(r) else "")) if ok else "—",
+            fmt(r.get("renderCpuSeconds")) if ok else "—",
             fmt(r.get("prepareSeconds")) if ok else "—", rss,
             fmt(r.get("maxAbs")) if "maxAbs" in r else "—", fmt(r.get("rms")) if "rms" in r else "—",
             str(r.get("over1e-3", "—")), "—" if r["vtkWarnings"] is None else str(r["vtkWarnings"])]) + " |")
+    if any(r["status"] == "ok" and shared_cpu(r) for r in report["rows"]):
+        out += ["", "‡: another process shared the run's CPU (its frame took over 2% longer on the wall clock "
+                "than on the CPU, 10% for the peers, whose frames also wait for Xvfb): its wall time is inflated "
+                "and `make peer-table` measures it again."]
     if report.get("notes"):
         out += ["", "Notes:"] + [f"- {n}" for n in report["notes"]]
     return "\n".join(out) + "\n"
