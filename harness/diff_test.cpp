@@ -435,6 +435,36 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsThatSharedTheirCpu) {
   EXPECT_EQ(table2.find("‡"), std::string::npos) << table2;
 }
 
+// The face-creation claim is checked on VF-Ray's histogram: it holds where more than half the
+// distinct faces were created once or twice, and the verdict says where it does not.
+TEST(ScriptsOnResults, FaceCreationClaimFollowsTheHistogram) {
+  if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  if (!fs::exists(umvrBinary())) GTEST_SKIP() << "umvr not built at " << umvrBinary();
+  const fs::path dir = fs::temp_directory_path() / ("umvr-face-claim-" + std::to_string(::getpid()));
+  const Result m = runSmokeMatrix(dir, "cube");
+  ASSERT_EQ(m.status, 0) << m.output;
+  auto claim = [&]() {
+    const Result r = makeSmokeTables(dir);
+    EXPECT_EQ(r.status, 0) << r.output;
+    const std::string claims = readText(dir / "out" / "CLAIMS.md");
+    const std::size_t at = claims.find("Face creation");
+    return at == std::string::npos ? std::string() : claims.substr(at, claims.find("\n## ", at) - at);
+  };
+  const std::string measured = claim();
+  EXPECT_NE(measured.find("Verdict: **holds**"), std::string::npos) << "a cube's faces are created once:\n" << measured;
+  // Most faces created three times: the claim fails on this dataset, and the verdict says why.
+  const fs::path p = dir / "raw" / "smoke" / "vfray" / "cube" / "16.json";
+  nlohmann::json j = nlohmann::json::parse(readText(p));
+  j["frame"]["faceCreationHistogram"] = {0, 10, 0, 30};
+  std::ofstream(p) << j.dump(2);
+  const std::string edited = claim();
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  EXPECT_NE(edited.find("25.0% of 40 distinct faces created once or twice"), std::string::npos) << edited;
+  EXPECT_NE(edited.find("Verdict: **does not hold**."), std::string::npos) << edited;
+  EXPECT_NE(edited.find("created again for each of its neighbours"), std::string::npos) << edited;
+}
+
 // make peer-table runs for hours: a rerun takes the rows of the run before instead of measuring
 // them again, and a renderer that did not end in the time allowed at one size is not tried at
 // the larger sizes of that dataset.

@@ -432,10 +432,23 @@ def claims(runs, raw_dir, paper):
     if not hs:
         L += ["Verdict: **not measurable here**: no VF-Ray run with a face creation histogram.", ""]
     else:
+        hs.sort(key=lambda x: (x[0], int(str(x[1]).split("x")[0])))
         for d, s, f, c in hs:
             L.append(f"- {d} {s}: {100 * f:.1f}% of {c} distinct faces created once or twice")
-        ok = all(f > 0.5 for _, _, f, _ in hs)
-        L += ["", f"Verdict: **{'holds' if ok else 'does not hold'}**.", ""]
+        held = [h for h in hs if h[2] > 0.5]
+        if len(held) == len(hs):
+            verdict = "holds"
+        elif not held:
+            verdict = "does not hold"
+        else:
+            verdict = f"holds in {len(held)} of {len(hs)} runs"
+        failing = sorted({d for d, _, f, _ in hs if f <= 0.5})
+        L += ["", f"Verdict: **{verdict}**" + (f"; not on {', '.join(failing)}" if failing and held else "") + ".",
+              ""]
+        if failing:
+            L += ["Where it does not hold, the visible faces cover few pixels each (SPX: about 6.6 at 512²), "
+                  "and the faces behind one visible face are created again for each of its neighbours "
+                  "(algorithms/vfray/README.md, face creation on small visible faces).", ""]
 
     n += 1
     L += [f"## {n}. Cache misses: VF-Ray ~0% against ME-Ray ~1.9%", "",
