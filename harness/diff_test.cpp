@@ -432,6 +432,7 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsThatSharedTheirCpu) {
             std::string::npos)
       << table3;
   EXPECT_NE(table3.find("RERUN_CONTENDED=1"), std::string::npos) << table3;
+  EXPECT_NE(table3.find("Measuring these 2 runs took 0 h 00 min"), std::string::npos) << table3;
   EXPECT_EQ(table2.find("‡"), std::string::npos) << table2;
 }
 

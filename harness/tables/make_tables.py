@@ -186,12 +186,27 @@ def table2(runs, raw_dir, paper):
     return L + failures(runs)
 
 
+def matrix_time(runs):
+    """What the cells of these results cost to measure: the sum of their processes' wall time
+    (load, prepare, every frame, and cachegrind's slowdown for its cells), which is the matrix's
+    own run time less its baselines and start-up, whether it ran in one go or was resumed."""
+    timed = [r["json"]["child"]["wallSeconds"] for r in runs
+             if r["status"] in ("ok", "failed") and isinstance(r["json"].get("child"), dict)
+             and "wallSeconds" in r["json"]["child"]]
+    if not timed:
+        return []
+    total = sum(timed)
+    return [f"Measuring these {len(timed)} runs took {int(total // 3600)} h {int(total % 3600 // 60):02d} min "
+            "(the sum of their processes' wall time, as recorded in each raw result's `child.wallSeconds`).", ""]
+
+
 def table3(runs, raw_dir, paper):
     L = header("Table 3: time per frame", raw_dir, runs)
     L += ["Render time of one frame (median of the repeats, steady clock, one thread), VF-Ray in seconds and "
           "the others as % of VF-Ray's time. Preprocessing (`prepare`) is timed apart below.", ""]
     L += ["The wall clock counts the time other processes held the cores; on a shared machine the process CPU "
           "time of the render (all its threads) is the steadier figure, so both are given.", ""]
+    L += matrix_time(runs)
     ok = [r for r in runs if r["status"] == "ok"]
     pinned = [r for r in ok if r["json"].get("cpuChoice", {}).get("pinned")]
     # A matrix started under `taskset -c K` (its other CPU left to other work) has one CPU to run on.
