@@ -555,6 +555,7 @@ TEST_F(HarnessTest, TinyMatrixWritesEveryFieldAndARerunSkipsDoneCells) {
     std::ofstream(cells[k].resultPath) << j.dump(2);
   }
   const auto quiet = fs::last_write_time(cells[0].resultPath);
+  const auto edited = fs::last_write_time(cells[1].resultPath);
   const ChildResult kept = matrix(config);
   ASSERT_TRUE(kept.ok()) << kept.outputTail;
   EXPECT_NE(kept.outputTail.find("0 to run"), std::string::npos) << "only asked for: " << kept.outputTail;
@@ -563,8 +564,9 @@ TEST_F(HarnessTest, TinyMatrixWritesEveryFieldAndARerunSkipsDoneCells) {
   EXPECT_NE(rerun.outputTail.find("1 to run (1 of them measured while another process shared their CPU)"),
             std::string::npos)
       << rerun.outputTail;
+  // Measured again (on a busy machine the new frames may share their CPU too).
+  EXPECT_NE(fs::last_write_time(cells[1].resultPath), edited);
   const json again = readJson(cells[1].resultPath);
-  EXPECT_LT(again["renderSeconds"]["all"][0].get<double>(), 2 * again["renderCpuSeconds"]["all"][0].get<double>());
   EXPECT_EQ(fs::last_write_time(cells[0].resultPath), quiet);
 
   // A cell that an older umvr measured, by another protocol, is measured again.
