@@ -466,6 +466,37 @@ TEST(ScriptsOnResults, FaceCreationClaimFollowsTheHistogram) {
   EXPECT_NE(edited.find("created again for each of its neighbours"), std::string::npos) << edited;
 }
 
+// The time claim compares VF-Ray's CPU time at sizes four times the pixels apart: a factor
+// of 4 holds, one of 8 does not.
+TEST(ScriptsOnResults, TimeClaimComparesSizesFourTimesThePixelsApart) {
+  if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  if (!fs::exists(umvrBinary())) GTEST_SKIP() << "umvr not built at " << umvrBinary();
+  const fs::path dir = fs::temp_directory_path() / ("umvr-time-claim-" + std::to_string(::getpid()));
+  const Result m = runSmokeMatrix(dir, "cube");
+  ASSERT_EQ(m.status, 0) << m.output;
+  const fs::path small = dir / "raw" / "smoke" / "vfray" / "cube" / "16.json";
+  auto claimWithFactor = [&](double factor) {
+    nlohmann::json j = nlohmann::json::parse(readText(small));
+    j["renderCpuSeconds"]["median"] = 0.5;
+    std::ofstream(small) << j.dump(2);
+    j["cell"]["size"] = "32x32";
+    j["renderCpuSeconds"]["median"] = 0.5 * factor;
+    std::ofstream(small.parent_path() / "32.json") << j.dump(2);
+    const Result r = makeSmokeTables(dir);
+    EXPECT_EQ(r.status, 0) << r.output;
+    const std::string claims = readText(dir / "out" / "CLAIMS.md");
+    const std::size_t at = claims.find("Time grows in proportion");
+    return at == std::string::npos ? std::string() : claims.substr(at, claims.find("\n## ", at) - at);
+  };
+  const std::string four = claimWithFactor(4), eight = claimWithFactor(8);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  EXPECT_NE(four.find("- cube 16x16 → 32x32: 0.500 → 2.000 s, ×4.00"), std::string::npos) << four;
+  EXPECT_NE(four.find("Verdict: **holds**."), std::string::npos) << four;
+  EXPECT_NE(eight.find("×8.00"), std::string::npos) << eight;
+  EXPECT_NE(eight.find("Verdict: **does not hold**."), std::string::npos) << eight;
+}
+
 // make peer-table runs for hours: a rerun takes the rows of the run before instead of measuring
 // them again, and a renderer that did not end in the time allowed at one size is not tried at
 // the larger sizes of that dataset.

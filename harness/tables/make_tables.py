@@ -302,6 +302,52 @@ def magnitude(p, paper, measure, a):
             f"{len(both)} cells, {factors[0]:.2f}–{factors[-1]:.2f}×)."), median
 
 
+# A step to four times the pixels multiplies a time in proportion to them by 4; within 20 % of
+# that counts as in proportion.
+PROPORTIONAL_STEP = (3.2, 4.8)
+
+
+def time_per_pixel_claim(n, idx, paper):
+    """VF-Ray's render time against the pixel count: the factor from each size to the next
+    (4× the pixels), ours (CPU time) and the paper's (its Table 3)."""
+    L = [f"## {n}. Time grows in proportion to the pixels", "",
+         "Claim: VF-Ray's time grows in proportion to the number of pixels (here: each step to 4× the pixels "
+         f"multiplies it by {PROPORTIONAL_STEP[0]:g}–{PROPORTIONAL_STEP[1]:g}).", "",
+         "Measured as render process CPU time (median of the repeats).", ""]
+    steps = []
+    for d in sorted({dd for (a, dd, _), r in idx.items() if a == "vfray" and r["status"] == "ok"},
+                    key=lambda x: DATASET_ORDER.index(x) if x in DATASET_ORDER else 99):
+        sizes = sorted((s for (a, dd, s), r in idx.items() if a == "vfray" and dd == d and r["status"] == "ok"),
+                       key=pixels)
+        t = {s: render_cpu_median(idx[("vfray", d, s)]["json"]) or render_median(idx[("vfray", d, s)]["json"])
+             for s in sizes}
+        pt = paper.get("time", {}).get(PAPER_NAME.get(d, d), {})
+        for a, b in zip(sizes, sizes[1:]):
+            if pixels(b) != 4 * pixels(a):
+                continue
+            ours = t[b] / t[a]
+            theirs = pt[b]["vfray"] / pt[a]["vfray"] if a in pt and b in pt else None
+            steps.append((d, a, b, t[a], t[b], ours, theirs))
+    if not steps:
+        return L + ["Verdict: **not measurable here**: no dataset with VF-Ray runs at two sizes a factor 4 in pixels "
+                    "apart.", ""]
+    for d, a, b, ta, tb, ours, theirs in steps:
+        paper_part = f" (paper: ×{theirs:.2f})" if theirs else ""
+        L.append(f"- {d} {a} → {b}: {ta:.3f} → {tb:.3f} s, ×{ours:.2f}{paper_part}")
+    lo, hi = PROPORTIONAL_STEP
+    held = [x for x in steps if lo <= x[5] <= hi]
+    verdict = "holds" if len(held) == len(steps) else ("does not hold" if not held else
+                                                       f"holds in {len(held)} of {len(steps)} steps")
+    L += ["", f"Verdict: **{verdict}**.", ""]
+    both = sorted(x[5] / x[6] for x in steps if x[6])
+    if both:
+        k = len(both)
+        median = both[k // 2] if k % 2 else 0.5 * (both[k // 2 - 1] + both[k // 2])
+        L += [f"Ours against the paper's factor: {median:.2f}× (median of {k} steps, {both[0]:.2f}–{both[-1]:.2f}×).",
+              ""]
+    return L
+
+
 def claims(runs, raw_dir, paper):
     idx = index(runs)
     L = header("The paper's claims, checked", raw_dir, runs)
@@ -400,6 +446,9 @@ def claims(runs, raw_dir, paper):
             L.append(f"- {d}: {k} sizes, {slope:.2f} B per pixel + {mb(icpt):.2f} MB, R² = {r2:.4f}")
         ok = all(f[4] >= 0.99 for f in fits)
         L += ["", f"Verdict: **{'holds' if ok else 'does not hold'}** (R² ≥ 0.99 taken as linear).", ""]
+
+    n += 1
+    L += time_per_pixel_claim(n, idx, paper)
 
     # other time / VF-Ray time.
     time_claims = [
