@@ -20,8 +20,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "accuracy"))
 from accuracy_common import (SOURCE_DIR, AccuracyError, Notes, context_line, diff, discover_datasets,  # noqa: E402
                              fail, fmt, measure, render, repo_relative, to_png, umvr_binary,
                              write_atomic)
+from make_tables import CONTENDED_ABOVE  # noqa: E402  (one threshold for every table)
 
 PEERS = ["vtk-bunyk", "vtk-zsweep"]
+PEER_CONTENDED_ABOVE = 0.10
 DISPLAY = {"vfray": "VF-Ray", "bunyk": "Bunyk", "zsweep": "ZSweep", "vtk-bunyk": "VTK Bunyk",
            "vtk-zsweep": "VTK ZSweep", "meray": "ME-Ray", "emeray": "EME-Ray"}
 
@@ -93,7 +95,7 @@ def shared_cpu(row):
     VM, VTK's Bunyk took 1.01× and its ZSweep 1.05× their CPU time at Blunt 512²)."""
     if "renderSeconds" not in row or not row.get("renderCpuSeconds"):
         return False
-    limit = 0.10 if row.get("peer") else 0.02
+    limit = PEER_CONTENDED_ABOVE if row.get("peer") else CONTENDED_ABOVE
     return row["renderSeconds"] - row["renderCpuSeconds"] - 0.005 > limit * row["renderCpuSeconds"]
 
 
@@ -194,9 +196,9 @@ def markdown(report, args):
             fmt(r.get("maxAbs")) if "maxAbs" in r else "—", fmt(r.get("rms")) if "rms" in r else "—",
             str(r.get("over1e-3", "—")), "—" if r["vtkWarnings"] is None else str(r["vtkWarnings"])]) + " |")
     if any(r["status"] == "ok" and shared_cpu(r) for r in report["rows"]):
-        out += ["", "‡: another process shared the run's CPU (its frame took over 2% longer on the wall clock "
-                "than on the CPU, 10% for the peers, whose frames also wait for Xvfb): its wall time is inflated "
-                "and `make peer-table` measures it again."]
+        out += ["", f"‡: another process shared the run's CPU (its frame took over {CONTENDED_ABOVE:.0%} longer on the "
+                f"wall clock than on the CPU, {PEER_CONTENDED_ABOVE:.0%} for the peers, whose frames also wait for "
+                "Xvfb): its wall time is inflated and `make peer-table` measures it again."]
     if report.get("notes"):
         out += ["", "Notes:"] + [f"- {n}" for n in report["notes"]]
     return "\n".join(out) + "\n"
