@@ -320,7 +320,8 @@ int runMatrix(const MatrixArgs& a) {
     const bool oldProtocol = status == "ok" && cell.run.counters != "cachegrind" && result.is_object() &&
                              result.value("measurementProtocol", 1) != kMeasurementProtocol;
     oldProtocols += oldProtocol && !a.force;
-    const bool isDone = (status == "ok" && !rerunForContention && !oldProtocol) || (status == "failed" && !a.retryFailed);
+    const bool isDone =
+        (status == "ok" && !rerunForContention && !oldProtocol) || (status == "failed" && !a.retryFailed);
     if (status == "failed" && isDone && !a.force && cell.skipReason.empty()) ++failedEarlier;
     if (!cell.skipReason.empty()) {
       ++skipped;
