@@ -538,6 +538,14 @@ TEST(ScriptsOnResults, PeerTableRerunKeepsItsRowsAndSkipsWhatTimedOut) {
   ASSERT_EQ(shared.status, 0) << shared.output;
   EXPECT_EQ(shared.output.find("done in an earlier run"), std::string::npos) << shared.output;
 
+  // The table alone is written again from peers.json, with the mark of the row that shared its CPU.
+  setWall("a", 3);
+  fs::remove(dir / "a" / "peers.md");
+  const Result tableOnly = peerTable("a", "--table-only");
+  ASSERT_EQ(tableOnly.status, 0) << tableOnly.output;
+  EXPECT_NE(readText(dir / "a" / "peers.md").find("‡: another process shared the run's CPU"), std::string::npos)
+      << readText(dir / "a" / "peers.md");
+
   // No frame ends in a millisecond: 16² times out, 32² is not tried, and a rerun keeps both.
   const Result slow = peerTable("b", "--sizes 32 16 --timeout 0.001");
   ASSERT_EQ(slow.status, 0) << slow.output;

@@ -2,6 +2,7 @@
 # beside our renderers. umvr-vtk-peer is built with `make build` when CMake finds VTK.
 #   make peer-table                the peer table (results/peers.md) for Blunt, SPX, Post at 512^2-2048^2
 #   make peer-table PEER_SIZES=512 one size only
+#   make peer-table-only           results/peers.md again from results/peers.json, measuring nothing
 # A rerun takes the rows already in results/peers.json (PEER_FORCE=1 measures them again).
 # Variables: PEER_DATASETS="blunt spx post", PEER_ALGORITHMS="vfray bunyk zsweep" (ours, measured
 # in the same run), PEER_REPEAT=1 (frames after the first; VTK's ZSweep takes minutes for one),
@@ -12,7 +13,7 @@ PEER_ALGORITHMS ?= vfray bunyk zsweep
 PEER_REPEAT     ?= 1
 PEER_TIMEOUT    ?= 1800
 
-.PHONY: peer-table
+.PHONY: peer-table peer-table-only
 
 peer-table: build accuracy-data
 	@test -x $(BUILD)/bin/umvr-vtk-peer || { echo "peer-table: $(BUILD)/bin/umvr-vtk-peer is not built (needs libvtk9-dev: make deps, then make build)"; exit 1; }
@@ -20,3 +21,6 @@ peer-table: build accuracy-data
 	  --algorithms $(PEER_ALGORITHMS) --repeat $(PEER_REPEAT) --timeout $(PEER_TIMEOUT) \
 	  $(if $(PEER_FORCE),--force) $(if $(PEER_NOTE),--note "$(PEER_NOTE)")
 	$(PY) plots/plot_peer_gallery.py
+
+peer-table-only:
+	$(PY) harness/tables/peer_table.py --table-only

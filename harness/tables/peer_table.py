@@ -47,7 +47,18 @@ def main():
     ap.add_argument("--work", default=str(SOURCE_DIR / "build" / "peer-table"))
     ap.add_argument("--results", default=str(SOURCE_DIR / "results"))
     ap.add_argument("--force", action="store_true", help="measure again the rows already in results/peers.json")
+    ap.add_argument("--table-only", action="store_true",
+                    help="rewrite results/peers.md from results/peers.json, measuring nothing")
     args = ap.parse_args()
+    if args.table_only:
+        path = Path(args.results) / "peers.json"
+        try:
+            report = json.loads(path.read_text())
+            args.repeat = report["repeat"]
+            write_atomic(Path(args.results) / "peers.md", markdown(report, args))
+        except (OSError, json.JSONDecodeError, KeyError) as e:
+            fail(f"{path}: {e}")
+        return
     try:
         umvr = umvr_binary(args.umvr)
         notes = Notes()
