@@ -475,6 +475,9 @@ TEST(ScriptsOnResults, TimeClaimComparesSizesFourTimesThePixelsApart) {
   const Result m = runSmokeMatrix(dir, "cube");
   ASSERT_EQ(m.status, 0) << m.output;
   const fs::path small = dir / "raw" / "smoke" / "vfray" / "cube" / "16.json";
+  // A cell the matrix was stopped in is no result, and no reason to fail the tables.
+  std::ofstream(dir / "raw" / "smoke" / "meray" / "cube" / "64.json")
+      << R"({"status": "interrupted", "reason": "signal 15", "cell": {"algorithm": "meray"}})";
   auto claimWithFactor = [&](double factor) {
     nlohmann::json j = nlohmann::json::parse(readText(small));
     j["renderCpuSeconds"]["median"] = 0.5;

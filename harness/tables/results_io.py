@@ -44,6 +44,9 @@ def load(raw_dir):
             except (OSError, json.JSONDecodeError) as e:
                 fail(f"{path}: unreadable result: {e}")
             status = need(j, "status", path)
+            # A cell the matrix was stopped in: not a result, and the next matrix run measures it.
+            if status == "interrupted":
+                continue
             if os.path.basename(root) == "_baseline":
                 baselines[name[:-5]] = j
                 continue
