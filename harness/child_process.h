@@ -52,8 +52,8 @@ std::uint64_t selfPeakRssBytes();
 // Return the heap's free memory to the system (malloc_trim) and start the peak RSS again from
 // the resident set now (Linux: "5" written to /proc/self/clear_refs); the peak that wait4 and
 // getrusage report after it is the peak since. False when the kernel refused the reset.
-// Called by `umvr run` once the mesh is loaded: a loader's transient buffers (SPX: 298 MB of
-// peak against the much smaller mesh it keeps) would otherwise set the peak of every run, and
+// Called by `umvr run` once the mesh is loaded: a loader's transient buffers would otherwise
+// set the peak of every run (SPX: 297.6 MB load-only, 297.7 MB for VF-Ray at 512²–2048²), and
 // a run's peak minus its load-only baseline would measure nothing of what it renders.
 bool resetPeakRss();
 

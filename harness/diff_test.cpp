@@ -374,6 +374,16 @@ std::string readText(const fs::path& p) {
   return ss.str();
 }
 
+// make_tables.py from dir/raw/smoke, and the section of dir/out/CLAIMS.md whose heading holds
+// `heading` (empty when there is none).
+std::string smokeClaim(const fs::path& dir, const std::string& heading) {
+  const Result r = makeSmokeTables(dir);
+  EXPECT_EQ(r.status, 0) << r.output;
+  const std::string claims = readText(dir / "out" / "CLAIMS.md");
+  const std::size_t at = claims.find(heading);
+  return at == std::string::npos ? std::string() : claims.substr(at, claims.find("\n## ", at) - at);
+}
+
 // The tables show the paper's printed value beside ours in every cell, list the paper's rows
 // that were not run, and the cache table gives the paper's own sentence.
 TEST(ScriptsOnResults, TablesShowThePaperBesideOurs) {
@@ -444,13 +454,7 @@ TEST(ScriptsOnResults, FaceCreationClaimFollowsTheHistogram) {
   const fs::path dir = fs::temp_directory_path() / ("umvr-face-claim-" + std::to_string(::getpid()));
   const Result m = runSmokeMatrix(dir, "cube");
   ASSERT_EQ(m.status, 0) << m.output;
-  auto claim = [&]() {
-    const Result r = makeSmokeTables(dir);
-    EXPECT_EQ(r.status, 0) << r.output;
-    const std::string claims = readText(dir / "out" / "CLAIMS.md");
-    const std::size_t at = claims.find("Face creation");
-    return at == std::string::npos ? std::string() : claims.substr(at, claims.find("\n## ", at) - at);
-  };
+  auto claim = [&]() { return smokeClaim(dir, "Face creation"); };
   const std::string measured = claim();
   EXPECT_NE(measured.find("Verdict: **holds**"), std::string::npos) << "a cube's faces are created once:\n" << measured;
   // Most faces created three times: the claim fails on this dataset, and the verdict says why.
@@ -485,11 +489,7 @@ TEST(ScriptsOnResults, TimeClaimComparesSizesFourTimesThePixelsApart) {
     j["cell"]["size"] = "32x32";
     j["renderCpuSeconds"]["median"] = 0.5 * factor;
     std::ofstream(small.parent_path() / "32.json") << j.dump(2);
-    const Result r = makeSmokeTables(dir);
-    EXPECT_EQ(r.status, 0) << r.output;
-    const std::string claims = readText(dir / "out" / "CLAIMS.md");
-    const std::size_t at = claims.find("Time grows in proportion");
-    return at == std::string::npos ? std::string() : claims.substr(at, claims.find("\n## ", at) - at);
+    return smokeClaim(dir, "Time grows in proportion");
   };
   const std::string four = claimWithFactor(4), eight = claimWithFactor(8);
   std::error_code ec;

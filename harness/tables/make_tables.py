@@ -68,15 +68,20 @@ CONTENDED_ABOVE = 0.02
 CONTENDED_MARK = "‡"
 
 
+def frame_excess(wall, cpu):
+    """A frame's wall time beyond its CPU time, as a fraction of the CPU time, less 5 ms of
+    scheduler noise however short the frame (0 when it has no CPU time)."""
+    return max(0.0, wall - cpu - 0.005) / cpu if cpu > 0 else 0.0
+
+
 def contention(j):
-    """The median frame's wall time beyond its CPU time, as a fraction of the CPU time, less 5 ms
-    of scheduler noise (0 for runs of more threads or without frames)."""
+    """frame_excess of the median frame (0 for runs of more threads or without frames)."""
     if j.get("threads") != 1 or "renderSeconds" not in j or "renderCpuSeconds" not in j:
         return 0.0
     wall, cpu = j["renderSeconds"].get("all", []), j["renderCpuSeconds"].get("all", [])
     if not wall or len(wall) != len(cpu):
         return 0.0
-    excess = sorted(max(0.0, w - c - 0.005) / c if c > 0 else 0.0 for w, c in zip(wall, cpu))
+    excess = sorted(frame_excess(w, c) for w, c in zip(wall, cpu))
     return excess[len(excess) // 2]
 
 

@@ -20,7 +20,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "accuracy"))
 from accuracy_common import (SOURCE_DIR, AccuracyError, Notes, context_line, diff, discover_datasets,  # noqa: E402
                              fail, fmt, measure, render, repo_relative, to_png, umvr_binary,
                              write_atomic)
-from make_tables import CONTENDED_ABOVE  # noqa: E402  (one threshold for every table)
+from make_tables import CONTENDED_ABOVE, frame_excess  # noqa: E402  (one rule for every table)
 
 PEERS = ["vtk-bunyk", "vtk-zsweep"]
 PEER_CONTENDED_ABOVE = 0.10
@@ -107,7 +107,7 @@ def shared_cpu(row):
     if "renderSeconds" not in row or not row.get("renderCpuSeconds"):
         return False
     limit = PEER_CONTENDED_ABOVE if row.get("peer") else CONTENDED_ABOVE
-    return row["renderSeconds"] - row["renderCpuSeconds"] - 0.005 > limit * row["renderCpuSeconds"]
+    return frame_excess(row["renderSeconds"], row["renderCpuSeconds"]) > limit
 
 
 def too_slow_before(rows, dataset, size, algo):
