@@ -37,7 +37,8 @@ const std::vector<AlgorithmEntry>& algorithms() {
       {"emeray", "EME-Ray", "ME-Ray without a face store (Pina et al. 2007)", makeEmeRay},
 #endif
 #if UMVR_HAVE_ZSWEEP
-      {"zsweep", "ZSweep", "sweep-plane cell projection (Farias, Mitchell, Silva 2000)", makeZSweep},
+      // 2: units in blocks of six (stop 8).
+      {"zsweep", "ZSweep", "sweep-plane cell projection (Farias, Mitchell, Silva 2000)", makeZSweep, 2},
 #endif
   };
   return table;

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "../algorithms/common/error.h"
+#include "../algorithms/common/registry.h"
 #include "child_process.h"
 #include "commands.h"
 #include "cpu_choice.h"
@@ -201,6 +202,13 @@ void removeScratch(const std::string& scratch) {
     if (it->path().filename().string().rfind(prefix, 0) == 0) fs::remove(it->path(), ec);
 }
 
+// Whether `result` was measured by an earlier revision of its cell's algorithm (a result
+// without the field predates revisions: revision 1).
+bool isOlderRevision(const MatrixCell& cell, const json& result) {
+  const AlgorithmEntry* entry = findAlgorithm(cell.run.algorithm);
+  return entry != nullptr && result.value("algorithmRevision", 1) != entry->revision;
+}
+
 // The peak RSS of a baseline result that can be reused; none when the file is missing, not
 // "ok" or lacks the number (then the baseline is measured again).
 std::optional<std::uint64_t> reusableBaseline(const std::string& path) {
@@ -307,7 +315,7 @@ int runMatrix(const MatrixArgs& a) {
       p = std::min(p, e.pixels);
     }
   };
-  std::size_t contended = 0, oldProtocols = 0;
+  std::size_t contended = 0, oldProtocols = 0, oldRevisions = 0;
   for (auto& cell : cells) {
     const std::string status = existingStatus(cell.resultPath);
     const json result = status == "ok" || status == "failed" ? readResult(cell.resultPath) : json();
@@ -320,8 +328,11 @@ int runMatrix(const MatrixArgs& a) {
     const bool oldProtocol = status == "ok" && cell.run.counters != "cachegrind" && result.is_object() &&
                              result.value("measurementProtocol", 1) != kMeasurementProtocol;
     oldProtocols += oldProtocol && !a.force;
-    const bool isDone =
-        (status == "ok" && !rerunForContention && !oldProtocol) || (status == "failed" && !a.retryFailed);
+    // A cell measured before the algorithm's last change is measured again (registry.h).
+    const bool oldRevision = status == "ok" && result.is_object() && isOlderRevision(cell, result);
+    oldRevisions += oldRevision && !a.force;
+    const bool isDone = (status == "ok" && !rerunForContention && !oldProtocol && !oldRevision) ||
+                        (status == "failed" && !a.retryFailed);
     if (status == "failed" && isDone && !a.force && cell.skipReason.empty()) ++failedEarlier;
     if (!cell.skipReason.empty()) {
       ++skipped;
@@ -345,6 +356,7 @@ int runMatrix(const MatrixArgs& a) {
   if (contended > 0) std::cerr << " (" << contended << " of them measured while another process shared their CPU)";
   if (oldProtocols > 0)
     std::cerr << " (" << oldProtocols << " of them measured by an older protocol than " << kMeasurementProtocol << ")";
+  if (oldRevisions > 0) std::cerr << " (" << oldRevisions << " of them measured before their algorithm's last change)";
   std::cerr << "\n";
   if (a.dryRun) {
     for (const MatrixCell* cell : todo) std::cerr << "  " << cell->key << "\n";

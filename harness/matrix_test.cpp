@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "../algorithms/common/registry.h"
 #include "cachegrind.h"
 #include "child_process.h"
 #include "cpu_choice.h"
@@ -580,6 +581,19 @@ TEST_F(HarnessTest, TinyMatrixWritesEveryFieldAndARerunSkipsDoneCells) {
   EXPECT_NE(remeasured.outputTail.find("1 to run (1 of them measured by an older protocol than 2)"), std::string::npos)
       << remeasured.outputTail;
   EXPECT_EQ(readJson(cells[0].resultPath)["measurementProtocol"], kMeasurementProtocol);
+
+  // So is a cell measured before its algorithm last changed (registry.h), cachegrind or not.
+  json stale = readJson(cells[0].resultPath);
+  const int revision = findAlgorithm(stale["algorithm"].get<std::string>())->revision;
+  EXPECT_EQ(stale["algorithmRevision"], revision);
+  stale["algorithmRevision"] = revision + 1;
+  std::ofstream(cells[0].resultPath) << stale.dump(2);
+  const ChildResult revised = matrix(config);
+  ASSERT_TRUE(revised.ok()) << revised.outputTail;
+  EXPECT_NE(revised.outputTail.find("1 to run (1 of them measured before their algorithm's last change)"),
+            std::string::npos)
+      << revised.outputTail;
+  EXPECT_EQ(readJson(cells[0].resultPath)["algorithmRevision"], revision);
 }
 
 TEST(PerfCounters, ReportCarriesNumbersOnlyWhenAvailable) {

@@ -154,6 +154,7 @@ int runOne(const RunArgs& a) {
 
   j["algorithm"] = a.algorithm;
   j["displayName"] = std::string(findAlgorithm(a.algorithm)->displayName);
+  j["algorithmRevision"] = findAlgorithm(a.algorithm)->revision;
   j["view"] = viewJson(view);
   j["integrator"] = integratorName(integrator.kind());
   j["threads"] = stats.threads;  // what the renderer ran on, not what was asked

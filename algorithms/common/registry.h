@@ -18,6 +18,9 @@ struct AlgorithmEntry {
   std::string_view summary;
   // Consumes the options it understands; createRenderer rejects any left over.
   std::function<std::unique_ptr<Renderer>(Options&)> create;
+  // Raised by a change that alters what the algorithm's runs measure (its time, memory or
+  // image); every result records it, and the matrix measures a cell of another revision again.
+  int revision = 1;
 };
 
 const std::vector<AlgorithmEntry>& algorithms();

@@ -18,12 +18,12 @@
 namespace umvr::zsweep {
 
 struct PixelList {
-  std::uint32_t head = kNoUnit;  // shallowest unit still held
-  std::uint32_t tail = kNoUnit;  // deepest unit, for the common in-order append
-  float tailDepthUp = 0;         // the tail's depth rounded up: appending needs no unit read
-  std::uint16_t length = 0;      // units held (saturates; only for the statistics)
-  std::int8_t inside = 0;        // boundary entries minus exits up to and including the front
-  std::uint8_t flags = 0;        // kHasFront | kDirty | kDone
+  std::uint32_t head = kNoBlock;  // block of the shallowest unit still held (at its index 0)
+  std::uint32_t tail = kNoBlock;  // block of the deepest unit, for the common in-order append
+  float tailDepthUp = 0;          // the deepest unit's depth rounded up: appending needs no read
+  std::uint16_t length = 0;       // units held (saturates; only for the statistics)
+  std::int8_t inside = 0;         // boundary entries minus exits up to and including the front
+  std::uint8_t flags = 0;         // kHasFront | kDirty | kDone
 };
 inline constexpr std::uint8_t kHasFront = 1, kDirty = 2, kDone = 4;
 
@@ -39,39 +39,24 @@ class PixelLists {
   // zero-volume cells) are ordered by tieRank: the unit that ends a segment comes first and the
   // one that starts the next comes last, so that the segments on either side take their
   // scalars from their own cells' faces whatever order the faces were projected in.
-  void insert(std::uint32_t p, double depth, double scalar, std::int16_t kind, std::uint16_t role) {
-    PixelList& l = lists_[p];
-    if (l.flags & kDone) return;
-    const std::uint32_t id = pool_.allocate();
-    Unit& u = pool_[id];
-    u = {depth, scalar, kNoUnit, kind, role};
-    ++unitsInserted_;
-    auto notAfter = [&](const Unit& x) {
-      return x.depth < depth || (x.depth == depth && tieRank(x.role) <= tieRank(role));
-    };
-    if (l.head == kNoUnit) {
-      l.head = l.tail = id;
-      l.tailDepthUp = roundUp(depth);
-    } else if (double(l.tailDepthUp) < depth || notAfter(pool_[l.tail])) {
-      pool_[l.tail].next = id;
-      l.tail = id;
-      l.tailDepthUp = roundUp(depth);
-    } else {
-      // Walk from the front; a unit never goes before a front that compositing has passed
-      // (its depth is at least the sweep depth, which the front's is not).
-      std::uint32_t prev = kNoUnit, cur = l.head;
-      if (l.flags & kHasFront) prev = cur, cur = pool_[cur].next;
-      while (cur != kNoUnit && notAfter(pool_[cur])) prev = cur, cur = pool_[cur].next;
-      u.next = cur;
-      if (prev == kNoUnit) l.head = id;
-      else pool_[prev].next = id;
-      if (cur == kNoUnit) l.tail = id, l.tailDepthUp = roundUp(depth);
+  //
+  // The insertion itself waits in a short queue: a unit entering it asks for its pixel's list
+  // header, kQueueStage units later (the header arrived) for the tail block the header names,
+  // and another kQueueStage units later it is inserted. The cache misses of consecutive units,
+  // scattered over the screen, are so waited for together instead of one after the other.
+  // Units leave the queue in the order they came, so every list sees its units in the order
+  // of the calls; flush() empties the queue first.
+  void insert(std::uint32_t p, double depth, double scalar, int kind, unsigned role) {
+    __builtin_prefetch(&lists_[p]);
+    queue_[queued_ % kQueueLength] = {p, {depth, scalar, std::int8_t(kind), std::uint8_t(role)}};
+    if (queued_ >= kQueueStage) {
+      const std::uint32_t q = queue_[(queued_ - kQueueStage) % kQueueLength].pixel;
+      if (lists_[q].tail != kNoBlock) __builtin_prefetch(&pool_[lists_[q].tail], 1);
+      else pool_.prefetchAllocation(0);
     }
-    if (l.length != 0xffff) ++l.length;
-    if (l.length > maxLength_) maxLength_ = l.length;
-    if (!(l.flags & kDirty)) {
-      l.flags |= kDirty;
-      dirty_.push_back(p);
+    if (++queued_ > 2 * kQueueStage) {
+      const Queued& u = queue_[(queued_ - 1 - 2 * kQueueStage) % kQueueLength];
+      insertNow(u.pixel, u.entry);
     }
   }
 
@@ -87,12 +72,69 @@ class PixelLists {
   std::uint64_t unitsInserted() const { return unitsInserted_; }
   std::uint32_t maxLength() const { return maxLength_; }
   // The most bytes the lists' units and headers needed at once this frame.
-  std::uint64_t peakListBytes() const { return pool_.peakLiveUnits() * sizeof(Unit) + capacityBytes(lists_); }
+  std::uint64_t peakListBytes() const { return pool_.peakLiveBlocks() * sizeof(UnitBlock) + capacityBytes(lists_); }
   std::uint64_t listBytes() const { return capacityBytes(lists_) + capacityBytes(dirty_) + pool_.bytes(); }
 
  private:
+  // One unit on its way into a block.
+  struct Entry {
+    double depth, scalar;
+    std::int8_t kind;
+    std::uint8_t role;
+  };
+
+  static void put(UnitBlock& b, int i, const Entry& e) {
+    b.depth[i] = e.depth, b.scalar[i] = e.scalar, b.kind[i] = e.kind, b.role[i] = e.role;
+  }
+  static Entry get(const UnitBlock& b, int i) { return {b.depth[i], b.scalar[i], b.kind[i], b.role[i]}; }
   // Among units of one depth: enders first, then units of flat cells only, then starters.
-  static int tieRank(std::uint16_t role) { return (role & kUnitEnds) ? 0 : ((role & kUnitStarts) ? 2 : 1); }
+  static int tieRank(unsigned role) { return (role & kUnitEnds) ? 0 : ((role & kUnitStarts) ? 2 : 1); }
+  // Whether unit i of b stays in front of e.
+  static bool notAfter(const UnitBlock& b, int i, const Entry& e) {
+    return b.depth[i] < e.depth || (b.depth[i] == e.depth && tieRank(b.role[i]) <= tieRank(e.role));
+  }
+  struct Queued {
+    std::uint32_t pixel;
+    Entry entry;
+  };
+  static constexpr std::uint64_t kQueueStage = 8, kQueueLength = 2 * kQueueStage + 1;
+
+  void insertNow(std::uint32_t p, const Entry& e) {
+    PixelList& l = lists_[p];
+    if (l.flags & kDone) return;
+    ++unitsInserted_;
+    if (l.head == kNoBlock) {
+      l.head = l.tail = pool_.allocate();
+      put(pool_[l.tail], 0, e);
+      pool_[l.tail].count = 1;
+      l.tailDepthUp = roundUp(e.depth);
+    } else if (UnitBlock& t = pool_[l.tail]; double(l.tailDepthUp) < e.depth || notAfter(t, t.count - 1, e)) {
+      if (t.count < UnitBlock::kBlockUnits) {
+        put(t, t.count++, e);
+      } else {
+        const std::uint32_t id = pool_.allocate();
+        t.next = id;
+        l.tail = id;
+        put(pool_[id], 0, e);
+        pool_[id].count = 1;
+      }
+      l.tailDepthUp = roundUp(e.depth);
+    } else {
+      insertBeforeTail(l, e);
+    }
+    if (l.length != 0xffff) ++l.length;
+    if (l.length > maxLength_) maxLength_ = l.length;
+    if (!(l.flags & kDirty)) {
+      l.flags |= kDirty;
+      dirty_.push_back(p);
+    }
+  }
+  // Insert every unit still queued.
+  void drain();
+
+  // Insert e where it belongs in a list whose deepest unit does not stay in front of it,
+  // shifting the deeper units one place on (a full block passes its last unit to the next).
+  void insertBeforeTail(PixelList& l, Entry e);
   static float roundUp(double d) {
     float f = float(d);
     return double(f) < d ? std::nextafter(f, INFINITY) : f;
@@ -103,6 +145,8 @@ class PixelLists {
   UnitPool pool_;
   std::uint64_t unitsInserted_ = 0;
   std::uint32_t maxLength_ = 0;
+  Queued queue_[kQueueLength];
+  std::uint64_t queued_ = 0;  // units ever queued this frame; the last 2 * kQueueStage wait
 };
 
 }  // namespace umvr::zsweep

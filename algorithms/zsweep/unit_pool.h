@@ -1,9 +1,13 @@
 // The memory pool of ZSweep's intersection units (the paper's own allocator for pixel-list
-// entries): fixed-size chunks taken from the CountingResource and never returned during a
-// frame, and a stack of free unit ids recycling the units that compositing has consumed.
-// The stack (4 B per unit, stored in each chunk after its units) replaces an intrusive free
-// list, whose pop would wait on a cache miss in a cold, long-freed unit. Units are named by
-// 32-bit indices, so the lists cost 4 bytes per link and survive chunk allocation.
+// entries). A pixel's units are kept in depth order in a chain of unit blocks: each block is
+// two cache lines (128 B; adjacent-line prefetchers fetch them as a pair) holding up to six
+// units and the id of the next block, so that the units a pixel holds between two flushes are
+// read and written a block at a time instead of one cache miss per unit. (Blocks of three
+// units in one 64-byte line were measured too: 2 % more heap than one entry per unit, against
+// 24 % for six, but half the gain in time; README.md, Speed.) Blocks come in fixed-size chunks
+// from the CountingResource, are never returned during a frame, and are recycled through a
+// stack of free block ids (4 B per block, stored in each chunk after its blocks), which also
+// spares a pop the wait on a cold, long-freed block that an intrusive free list would have.
 #pragma once
 #include <cstdint>
 #include <memory_resource>
@@ -11,53 +15,65 @@
 
 namespace umvr::zsweep {
 
-// One intersection of a pixel ray with a projected face.
-struct Unit {
-  double depth;        // along the view direction
-  double scalar;       // interpolated on the face
-  std::uint32_t next;  // next unit of the same pixel, deeper (kNoUnit at the tail)
-  std::int16_t kind;   // +1 boundary entry, -1 boundary exit, 0 interior face
-  std::uint16_t role;  // kUnitEnds | kUnitStarts: see below
-};
-
 // The ray leaves a cell of positive volume at this unit (the unit ends that cell's segment),
 // and enters one (it starts a segment). A face between a flat cell and nothing or another
 // flat cell has neither role: its scalar never bounds a segment of positive length.
-inline constexpr std::uint16_t kUnitEnds = 1, kUnitStarts = 2;
-static_assert(sizeof(Unit) == 24, "the role shares the kind's former 4 bytes");
+inline constexpr std::uint8_t kUnitEnds = 1, kUnitStarts = 2;
 
-inline constexpr std::uint32_t kNoUnit = 0xffffffffu;
+inline constexpr std::uint32_t kNoBlock = 0xffffffffu;
+
+// Up to kBlockUnits intersections of one pixel ray with projected faces, in depth order, as
+// parallel arrays (the doubles first, so that each is aligned).
+struct alignas(128) UnitBlock {
+  static constexpr int kBlockUnits = 6;
+  double depth[kBlockUnits];   // along the view direction
+  double scalar[kBlockUnits];  // interpolated on the face
+  std::uint32_t next;          // next block of the same pixel, deeper (kNoBlock at the tail)
+  std::int8_t kind[kBlockUnits];  // +1 boundary entry, -1 boundary exit, 0 interior face
+  std::uint8_t role[kBlockUnits];  // kUnitEnds | kUnitStarts
+  std::uint8_t count;          // units held, at [0, count)
+};
+static_assert(sizeof(UnitBlock) == 128, "a unit block is two whole cache lines");
 
 class UnitPool {
  public:
-  static constexpr int kChunkShift = 14;  // 16384 units (384 KiB) per chunk
-  static constexpr std::uint32_t kChunkUnits = 1u << kChunkShift;
+  static constexpr int kChunkShift = 13;  // 8192 blocks (1 MiB) per chunk
+  static constexpr std::uint32_t kChunkBlocks = 1u << kChunkShift;
 
   explicit UnitPool(std::pmr::memory_resource* resource) : resource_(resource), chunks_(resource) {}
   ~UnitPool() { releaseChunks(); }
   UnitPool(const UnitPool&) = delete;
   UnitPool& operator=(const UnitPool&) = delete;
 
-  Unit& operator[](std::uint32_t id) { return chunks_[id >> kChunkShift][id & (kChunkUnits - 1)]; }
-  const Unit& operator[](std::uint32_t id) const { return chunks_[id >> kChunkShift][id & (kChunkUnits - 1)]; }
+  UnitBlock& operator[](std::uint32_t id) { return chunks_[id >> kChunkShift][id & (kChunkBlocks - 1)]; }
+  const UnitBlock& operator[](std::uint32_t id) const { return chunks_[id >> kChunkShift][id & (kChunkBlocks - 1)]; }
 
+  // An empty block (count 0, no next).
   std::uint32_t allocate() {
     std::uint32_t id;
     if (freeCount_ != 0) {
       --freeCount_;
       id = freeSlot(freeCount_);
     } else {
-      if (fresh_ == std::uint64_t(chunks_.size()) * kChunkUnits) addChunk();
+      if (fresh_ == std::uint64_t(chunks_.size()) * kChunkBlocks) addChunk();
       id = std::uint32_t(fresh_++);
     }
     if (++live_ > peakLive_) peakLive_ = live_;
+    UnitBlock& b = (*this)[id];
+    b.count = 0;
+    b.next = kNoBlock;
     return id;
+  }
+  // Ask for the block that allocate() will return `ahead` calls from now (if it is a recycled
+  // one: fresh blocks are handed out in memory order, which the hardware prefetcher follows).
+  void prefetchAllocation(std::uint64_t ahead) {
+    if (freeCount_ > ahead) __builtin_prefetch(&(*this)[freeSlot(freeCount_ - 1 - ahead)], 1);
   }
   void release(std::uint32_t id) {
     freeSlot(freeCount_++) = id;
     --live_;
   }
-  // Forget every unit (end of frame); the chunks stay for the next frame.
+  // Forget every block (end of frame); the chunks stay for the next frame.
   void reset() {
     freeCount_ = 0;
     fresh_ = 0;
@@ -65,26 +81,26 @@ class UnitPool {
     peakLive_ = 0;
   }
 
-  std::uint64_t liveUnits() const { return live_; }
-  std::uint64_t peakLiveUnits() const { return peakLive_; }
+  std::uint64_t liveBlocks() const { return live_; }
+  std::uint64_t peakLiveBlocks() const { return peakLive_; }
   std::uint64_t bytes() const {
-    return std::uint64_t(chunks_.size()) * kChunkBytes + std::uint64_t(chunks_.capacity()) * sizeof(Unit*);
+    return std::uint64_t(chunks_.size()) * kChunkBytes + std::uint64_t(chunks_.capacity()) * sizeof(UnitBlock*);
   }
-  static constexpr std::size_t kChunkBytes = kChunkUnits * (sizeof(Unit) + sizeof(std::uint32_t));
+  static constexpr std::size_t kChunkBytes = kChunkBlocks * (sizeof(UnitBlock) + sizeof(std::uint32_t));
 
  private:
-  // Slot k of the free stack lives in chunk k / kChunkUnits, after its units: there are never
-  // more free units than units.
+  // Slot k of the free stack lives in chunk k / kChunkBlocks, after its blocks: there are never
+  // more free blocks than blocks.
   std::uint32_t& freeSlot(std::uint64_t k) {
-    return reinterpret_cast<std::uint32_t*>(chunks_[k >> kChunkShift] + kChunkUnits)[k & (kChunkUnits - 1)];
+    return reinterpret_cast<std::uint32_t*>(chunks_[k >> kChunkShift] + kChunkBlocks)[k & (kChunkBlocks - 1)];
   }
   void addChunk();
   void releaseChunks();
 
   std::pmr::memory_resource* resource_;
-  std::pmr::vector<Unit*> chunks_;
+  std::pmr::vector<UnitBlock*> chunks_;
   std::uint64_t freeCount_ = 0;  // ids on the free stack
-  std::uint64_t fresh_ = 0;  // units ever handed out from the chunks this frame
+  std::uint64_t fresh_ = 0;  // blocks ever handed out from the chunks this frame
   std::uint64_t live_ = 0, peakLive_ = 0;
 };
 

@@ -20,8 +20,9 @@
 //   faceProjected    per frame   1 B/face: the face was projected this frame
 //   starRows         per frame   with bands only (suite): 8 B/vertex, the rows its faces reach
 //   pixelLists       per frame   16 B/pixel list header + 4 B/pixel dirty list + the unit
-//                                pool: 24 B per unit + 4 B free-stack slot, in chunks of
-//                                16384 units; consumed units are recycled
+//                                pool: blocks of up to 6 units (128 B, two cache lines) + 4 B
+//                                free-stack slot, in chunks of 8192 blocks; a pixel's units
+//                                are a chain of blocks; emptied blocks are recycled
 //   (the segments are composited into the frame buffer, the image, as in the paper: no
 //   colour store per pixel of its own)
 //
@@ -37,6 +38,9 @@
 //    any order without opening or closing a segment wrongly.
 //  - Flushing visits a dirty list of the pixels with pending units instead of rescanning
 //    the screen region the projected faces covered.
+//  - A pixel's units are kept in blocks of six (a linked list of small arrays) instead of
+//    one list entry each, and insertions wait in a short queue that fetches their lists
+//    ahead: the same lists in the same order, read a cache line at a time.
 //  - Orthographic views only, double precision; faces are triangles (a hex quad split along
 //    the diagonal through its smallest vertex id, ARCHITECTURE.md §2).
 //  - Bands and threads (not in the paper): bands=N or --threads N cut the image into bands
@@ -144,15 +148,15 @@ void ZSweepRenderer::projectFace(std::uint32_t face, const PixelRange& tile, int
   const int orientation = (f.flags & zsweep::kFaceFlipped) ? -1 : 1;
   // Seen counter-clockwise, the ray leaves the Even side's cell and enters the Odd side's.
   const bool even = f.flags & zsweep::kFaceSolidEven, odd = f.flags & zsweep::kFaceSolidOdd;
-  const std::uint16_t rolesSeenCcw = std::uint16_t((even ? zsweep::kUnitEnds : 0) | (odd ? zsweep::kUnitStarts : 0));
-  const std::uint16_t rolesSeenCw = std::uint16_t((odd ? zsweep::kUnitEnds : 0) | (even ? zsweep::kUnitStarts : 0));
+  const std::uint8_t rolesSeenCcw = std::uint8_t((even ? zsweep::kUnitEnds : 0) | (odd ? zsweep::kUnitStarts : 0));
+  const std::uint8_t rolesSeenCw = std::uint8_t((odd ? zsweep::kUnitEnds : 0) | (even ? zsweep::kUnitStarts : 0));
   ++stats.facesCreated;
   const std::uint32_t stride = std::uint32_t(tile.i1 - tile.i0 + 1);
   // Every covered pixel centre is hit with the face's orientation (the shared coverage makes
   // triangleHitOriented's decisions, testing only the pixels next to an edge). An outward
   // boundary triangle seen clockwise (-1) is a front face: the ray enters.
-  const std::int16_t kind = boundary ? (area * orientation < 0 ? 1 : -1) : 0;
-  const std::uint16_t role = area > 0 ? rolesSeenCcw : rolesSeenCw;
+  const int kind = boundary ? (area * orientation < 0 ? 1 : -1) : 0;
+  const std::uint8_t role = area > 0 ? rolesSeenCcw : rolesSeenCw;
   const TriangleCoverage coverage(f.v[0], pa, f.v[1], pb, f.v[2], pc, area);
   coverage.forEach(r, stats.degenerateEvents, [&](int i, int j) {
     const P2 p = Camera::pixelCenter(i, j);

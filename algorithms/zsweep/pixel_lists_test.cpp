@@ -1,0 +1,111 @@
+// ZSweep's pixel lists on their own: units inserted in any order (crossing block boundaries,
+// shifting full blocks) must composite exactly as the same units inserted front to back.
+#include "pixel_lists.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "../common/transfer_function.h"
+
+namespace umvr::zsweep {
+namespace {
+
+struct TestUnit {
+  std::uint32_t pixel;
+  double depth, scalar;
+  int kind;
+  unsigned role;
+  int epoch;  // the flush before which it is inserted
+};
+
+// Units of `pixels` pixels, each pixel's ray entering at its shallowest unit and leaving at its
+// deepest; depths tie only between units of different roles (whose order the lists fix).
+std::vector<TestUnit> makeUnits(std::uint32_t pixels, int perPixel, const std::vector<double>& flushDepths,
+                                std::mt19937& rng) {
+  std::uniform_real_distribution<double> depth(0.0, 10.0), scalar(0.0, 1.0);
+  std::vector<TestUnit> units;
+  for (std::uint32_t p = 0; p < pixels; ++p) {
+    std::vector<TestUnit> ray;
+    while (int(ray.size()) < perPixel) {
+      const double d = depth(rng);
+      if (rng() % 4 != 0) {
+        ray.push_back({p, d, scalar(rng), 0, kUnitEnds | kUnitStarts, 0});
+        continue;
+      }
+      // A tie: a face that ends a segment, one of a flat cell and one that starts the next.
+      for (unsigned role : {unsigned(kUnitEnds), 0u, unsigned(kUnitStarts)}) ray.push_back({p, d, scalar(rng), 0, role, 0});
+    }
+    auto [lo, hi] = std::minmax_element(ray.begin(), ray.end(),
+                                        [](const TestUnit& a, const TestUnit& b) { return a.depth < b.depth; });
+    lo->kind = 1, hi->kind = -1;
+    for (TestUnit& u : ray) {
+      // It must be inserted before the first flush deeper than it, and may come any time
+      // before that (the sweep projects a face before its depth is composited).
+      const int last = int(std::upper_bound(flushDepths.begin(), flushDepths.end(), u.depth) - flushDepths.begin());
+      u.epoch = int(rng() % unsigned(last + 1));
+    }
+    units.insert(units.end(), ray.begin(), ray.end());
+  }
+  return units;
+}
+
+std::vector<float> composite(std::vector<TestUnit> units, const std::vector<double>& flushDepths, bool shuffled,
+                             const Integrator& integrator, std::mt19937& rng, std::uint32_t pixels,
+                             std::uint32_t& maxLength) {
+  if (shuffled) {
+    std::shuffle(units.begin(), units.end(), rng);
+  } else {
+    // Front to back within each pixel: every insertion is an append.
+    std::stable_sort(units.begin(), units.end(), [](const TestUnit& a, const TestUnit& b) {
+      auto rank = [](unsigned role) { return (role & kUnitEnds) ? 0 : ((role & kUnitStarts) ? 2 : 1); };
+      return a.depth < b.depth || (a.depth == b.depth && rank(a.role) < rank(b.role));
+    });
+  }
+  std::stable_sort(units.begin(), units.end(), [](const TestUnit& a, const TestUnit& b) { return a.epoch < b.epoch; });
+  CountingResource memory;
+  PixelLists lists(memory);
+  lists.begin(pixels);
+  std::vector<float> rgba(4 * std::size_t(pixels), 0.0f);
+  FrameStats stats;
+  std::size_t next = 0;
+  for (int epoch = 0; epoch <= int(flushDepths.size()); ++epoch) {
+    for (; next < units.size() && units[next].epoch == epoch; ++next) {
+      const TestUnit& u = units[next];
+      lists.insert(u.pixel, u.depth, u.scalar, u.kind, u.role);
+    }
+    lists.flush(epoch < int(flushDepths.size()) ? flushDepths[std::size_t(epoch)] : INFINITY, integrator,
+                rgba.data(), stats);
+  }
+  EXPECT_EQ(lists.unitsInserted(), units.size());
+  maxLength = lists.maxLength();
+  return rgba;
+}
+
+TEST(PixelLists, AnyInsertionOrderCompositesAsFrontToBack) {
+  std::mt19937 rng(7);
+  const std::vector<double> flushDepths = {2.0, 4.5, 5.0, 8.0};
+  const Integrator integrator(IntegratorKind::Psi1024, TransferFunction::preset("default", 0.0, 1.0, 10.0));
+  for (int perPixel : {1, 2, 5, 6, 7, 13, 40}) {
+    SCOPED_TRACE(perPixel);
+    const std::uint32_t pixels = 37;
+    const std::vector<TestUnit> units = makeUnits(pixels, perPixel, flushDepths, rng);
+    std::uint32_t maxSorted = 0, maxShuffled = 0;
+    const std::vector<float> sorted = composite(units, flushDepths, false, integrator, rng, pixels, maxSorted);
+    int coloured = 0;
+    for (std::uint32_t p = 0; p < pixels; ++p) coloured += sorted[4 * p + 3] > 0.0f;
+    if (perPixel >= 5) {
+      EXPECT_GT(coloured, int(pixels) / 2);  // the comparison below is not of empty images
+    }
+    for (int round = 0; round < 5; ++round) {
+      const std::vector<float> shuffled = composite(units, flushDepths, true, integrator, rng, pixels, maxShuffled);
+      ASSERT_EQ(shuffled, sorted) << "round " << round;
+      EXPECT_EQ(maxShuffled, maxSorted);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace umvr::zsweep
