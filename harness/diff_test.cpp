@@ -535,6 +535,17 @@ TEST(ScriptsOnResults, PeerTableRerunKeepsItsRowsAndSkipsWhatTimedOut) {
   const Result forced = peerTable("a", "--sizes 16 --force");
   ASSERT_EQ(forced.status, 0) << forced.output;
   EXPECT_EQ(forced.output.find("done in an earlier run"), std::string::npos) << forced.output;
+  // A row of ours that another revision of the algorithm measured is measured again.
+  ASSERT_TRUE(rows("a")[0].contains("algorithmRevision")) << rows("a").dump();
+  {
+    nlohmann::json report = nlohmann::json::parse(readText(dir / "a" / "peers.json"));
+    report["rows"][0]["algorithmRevision"] = report["rows"][0]["algorithmRevision"].get<int>() + 1;
+    std::ofstream(dir / "a" / "peers.json") << report.dump(2);
+  }
+  setWall("a", 1);
+  const Result revised = peerTable("a", "--sizes 16");
+  ASSERT_EQ(revised.status, 0) << revised.output;
+  EXPECT_EQ(revised.output.find("done in an earlier run"), std::string::npos) << revised.output;
   // A row whose frame waited for its CPU is measured again.
   setWall("a", 3);
   const Result shared = peerTable("a", "--sizes 16");

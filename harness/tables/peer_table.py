@@ -13,6 +13,7 @@ for the peer gallery (plots/plot_peer_gallery.py). Float images stay in build/pe
 """
 import argparse
 import json
+import subprocess
 import sys
 from pathlib import Path
 
@@ -68,7 +69,8 @@ def main():
             raise AccuracyError("none of the datasets is built (run `make datasets`)")
         results, work = Path(args.results), Path(args.work)
         context = context_line(umvr)
-        done = {} if args.force else earlier_rows(results / "peers.json", args.repeat)
+        revisions = current_revisions(umvr, args.algorithms, work)
+        done = {} if args.force else earlier_rows(results / "peers.json", args.repeat, revisions)
         report = {"context": context, "note": args.note, "repeat": args.repeat, "rows": []}
         # The table is rewritten after every cell, so that an interrupted run keeps what it
         # measured, and a rerun takes the rows it finds there instead of measuring them again.
@@ -84,10 +86,25 @@ def main():
         fail(str(e))
 
 
-def earlier_rows(path, repeat):
+def current_revisions(umvr, algorithms, work):
+    """Each of our algorithms' revision (algorithms/common/registry.h), as this umvr records it:
+    a row that an earlier revision measured is measured again."""
+    revisions = {}
+    work.mkdir(parents=True, exist_ok=True)
+    for algo in algorithms:
+        out = work / f"revision-{algo}.json"
+        r = subprocess.run([str(umvr), "run", "--algorithm", algo, "--mesh", "builtin:cube-2-tet5", "--size", "8x8",
+                            "--repeat", "1", "--counters", "none", "--out", str(out)], capture_output=True, text=True)
+        if r.returncode != 0:
+            raise AccuracyError(f"umvr run --algorithm {algo} failed: {r.stderr.strip()[-300:]}")
+        revisions[algo] = json.loads(out.read_text()).get("algorithmRevision", 1)
+    return revisions
+
+
+def earlier_rows(path, repeat, revisions):
     """The rows of an earlier run with the same repeat count, by (dataset, size, algorithm):
     those that ended (ok and not slowed by another process on their CPU, or not run for a reason
-    that a rerun would meet again)."""
+    that a rerun would meet again), and of ours only those of the algorithm's current revision."""
     try:
         old = json.loads(Path(path).read_text())
     except (OSError, json.JSONDecodeError):
@@ -95,6 +112,7 @@ def earlier_rows(path, repeat):
     if old.get("repeat") != repeat:
         return {}
     return {(r["dataset"], r["size"], r["algorithm"]): r for r in old.get("rows", [])
+            if r.get("peer") or r.get("algorithmRevision", 1) == revisions.get(r["algorithm"], 1)
             if (r.get("status") == "ok" and not shared_cpu(r)) or
             str(r.get("status", "")).startswith(("hang", "skipped"))}
 
@@ -155,6 +173,8 @@ def measure_cell(umvr, ds, size, args, work, results, notes, done, earlier, cont
                "vtkWarnings": warnings_in(r.stderr) if algo in PEERS else None, "measuredWith": context}
         if r.ok:
             j = r.stats
+            if not row["peer"]:
+                row["algorithmRevision"] = j.get("algorithmRevision", 1)
             row.update({"renderSeconds": med, "renderCpuSeconds": j["renderCpuSeconds"]["median"],
                         "prepareSeconds": j["prepareSeconds"], "peakRssBytes": j["rss"]["peakBytes"],
                         "selfPeakRssBytes": j.get("selfPeakRssBytes"), "integrator": j["integrator"]})
