@@ -572,6 +572,14 @@ TEST(ScriptsOnResults, PeerTableRerunKeepsItsRowsAndSkipsWhatTimedOut) {
   const Result slowAgain = peerTable("b", "--sizes 16 32 --timeout 0.001");
   ASSERT_EQ(slowAgain.status, 0) << slowAgain.output;
   EXPECT_NE(slowAgain.output.find("default-32: done in an earlier run"), std::string::npos) << slowAgain.output;
+
+  // A run of fewer cells (or one stopped before it reached them) leaves the others' rows.
+  const Result fewer = peerTable("a", "--sizes 8");
+  ASSERT_EQ(fewer.status, 0) << fewer.output;
+  const nlohmann::json both = rows("a");
+  ASSERT_EQ(both.size(), 2u) << both.dump();
+  EXPECT_EQ(both[0]["size"], 8);
+  EXPECT_EQ(both[1]["size"], 16);
   std::error_code ec;
   fs::remove_all(dir, ec);
 }

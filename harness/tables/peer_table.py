@@ -74,16 +74,27 @@ def main():
         report = {"context": context, "note": args.note, "repeat": args.repeat, "rows": []}
         # The table is rewritten after every cell, so that an interrupted run keeps what it
         # measured, and a rerun takes the rows it finds there instead of measuring them again.
+        # Until a cell is reached, the rows an earlier run left for it stay in the file.
+        pending = earlier_rows(results / "peers.json", args.repeat, None)
         for ds in datasets:
             for size in sorted(args.sizes):
-                report["rows"] += measure_cell(umvr, ds, size, args, work, results, notes, done, report["rows"],
-                                               context)
+                measured = measure_cell(umvr, ds, size, args, work, results, notes, done, report["rows"], context)
+                report["rows"] += measured
+                for row in measured:
+                    pending.pop((row["dataset"], row["size"], row["algorithm"]), None)
                 report["notes"] = notes.lines
-                write_atomic(results / "peers.json", json.dumps(report, indent=2) + "\n")
-                write_atomic(results / "peers.md", markdown(report, args))
+                written = {**report, "rows": in_table_order(report["rows"] + list(pending.values()))}
+                write_atomic(results / "peers.json", json.dumps(written, indent=2) + "\n")
+                write_atomic(results / "peers.md", markdown(written, args))
         print(f"peer-table: wrote {results / 'peers.md'} and {results / 'peers.json'}", file=sys.stderr)
     except AccuracyError as e:
         fail(str(e))
+
+
+def in_table_order(rows):
+    """Rows by dataset (in the order they first appear), size, then ours before the peers."""
+    datasets = list(dict.fromkeys(r["dataset"] for r in rows))
+    return sorted(rows, key=lambda r: (datasets.index(r["dataset"]), r["size"], bool(r.get("peer"))))
 
 
 def current_revisions(umvr, algorithms, work):
@@ -104,13 +115,16 @@ def current_revisions(umvr, algorithms, work):
 def earlier_rows(path, repeat, revisions):
     """The rows of an earlier run with the same repeat count, by (dataset, size, algorithm):
     those that ended (ok and not slowed by another process on their CPU, or not run for a reason
-    that a rerun would meet again), and of ours only those of the algorithm's current revision."""
+    that a rerun would meet again), and of ours only those of the algorithm's current revision.
+    revisions None: every row of the earlier run."""
     try:
         old = json.loads(Path(path).read_text())
     except (OSError, json.JSONDecodeError):
         return {}
     if old.get("repeat") != repeat:
         return {}
+    if revisions is None:  # every row, as it is
+        return {(r["dataset"], r["size"], r["algorithm"]): r for r in old.get("rows", [])}
     return {(r["dataset"], r["size"], r["algorithm"]): r for r in old.get("rows", [])
             if r.get("peer") or r.get("algorithmRevision", 1) == revisions.get(r["algorithm"], 1)
             if (r.get("status") == "ok" and not shared_cpu(r)) or
