@@ -319,7 +319,8 @@ int runMatrix(const MatrixArgs& a) {
   for (auto& cell : cells) {
     const std::string status = existingStatus(cell.resultPath);
     const json result = status == "ok" || status == "failed" ? readResult(cell.resultPath) : json();
-    learn(cell, result);
+    // What an earlier revision of the algorithm took says little about what it takes now.
+    if (!(result.is_object() && isOlderRevision(cell, result))) learn(cell, result);
     // Another process on the cell's CPU inflates its times (simulated cache counts are immune to it).
     const bool rerunForContention = status == "ok" && a.rerunContended && cell.run.counters != "cachegrind" &&
                                     contention(result) > kContendedAbove;
