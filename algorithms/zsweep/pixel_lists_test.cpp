@@ -21,6 +21,12 @@ struct TestUnit {
   int epoch;  // the flush before which it is inserted
 };
 
+// The last flush before which a unit of this depth can be inserted: the first one deeper than it
+// (the sweep projects a face before its depth is composited).
+int lastEpoch(double depth, const std::vector<double>& flushDepths) {
+  return int(std::upper_bound(flushDepths.begin(), flushDepths.end(), depth) - flushDepths.begin());
+}
+
 // Units of `pixels` pixels, each pixel's ray entering at its shallowest unit and leaving at its
 // deepest; depths tie only between units of different roles (whose order the lists fix).
 std::vector<TestUnit> makeUnits(std::uint32_t pixels, int perPixel, const std::vector<double>& flushDepths,
@@ -41,12 +47,7 @@ std::vector<TestUnit> makeUnits(std::uint32_t pixels, int perPixel, const std::v
     auto [lo, hi] = std::minmax_element(ray.begin(), ray.end(),
                                         [](const TestUnit& a, const TestUnit& b) { return a.depth < b.depth; });
     lo->kind = 1, hi->kind = -1;
-    for (TestUnit& u : ray) {
-      // It must be inserted before the first flush deeper than it, and may come any time
-      // before that (the sweep projects a face before its depth is composited).
-      const int last = int(std::upper_bound(flushDepths.begin(), flushDepths.end(), u.depth) - flushDepths.begin());
-      u.epoch = int(rng() % unsigned(last + 1));
-    }
+    for (TestUnit& u : ray) u.epoch = int(rng() % unsigned(lastEpoch(u.depth, flushDepths) + 1));
     units.insert(units.end(), ray.begin(), ray.end());
   }
   return units;
@@ -58,7 +59,9 @@ std::vector<float> composite(std::vector<TestUnit> units, const std::vector<doub
   if (shuffled) {
     std::shuffle(units.begin(), units.end(), rng);
   } else {
-    // Front to back within each pixel: every insertion is an append.
+    // Front to back within each pixel, each unit as late as it can come: every insertion is an
+    // append (a later flush interval holds only deeper units).
+    for (TestUnit& u : units) u.epoch = lastEpoch(u.depth, flushDepths);
     std::stable_sort(units.begin(), units.end(), [](const TestUnit& a, const TestUnit& b) {
       auto rank = [](unsigned role) { return (role & kUnitEnds) ? 0 : ((role & kUnitStarts) ? 2 : 1); };
       return a.depth < b.depth || (a.depth == b.depth && rank(a.role) < rank(b.role));
@@ -99,11 +102,15 @@ TEST(PixelLists, AnyInsertionOrderCompositesAsFrontToBack) {
     if (perPixel >= 5) {
       EXPECT_GT(coloured, int(pixels) / 2);  // the comparison below is not of empty images
     }
+    std::uint32_t maxFirstRound = 0;
     for (int round = 0; round < 5; ++round) {
       const std::vector<float> shuffled = composite(units, flushDepths, true, integrator, rng, pixels, maxShuffled);
       ASSERT_EQ(shuffled, sorted) << "round " << round;
-      EXPECT_EQ(maxShuffled, maxSorted);
+      // The same units between the same flushes, in another order: as many held at once.
+      if (round == 0) maxFirstRound = maxShuffled;
+      EXPECT_EQ(maxShuffled, maxFirstRound);
     }
+    EXPECT_GE(maxFirstRound, maxSorted);  // inserted early, units wait longer
   }
 }
 

@@ -3,8 +3,8 @@
 // two cache lines (128 B; adjacent-line prefetchers fetch them as a pair) holding up to six
 // units and the id of the next block, so that the units a pixel holds between two flushes are
 // read and written a block at a time instead of one cache miss per unit. (Blocks of three
-// units in one 64-byte line were measured too: 2 % more heap than one entry per unit, against
-// 24 % for six, but half the gain in time; README.md, Speed.) Blocks come in fixed-size chunks
+// units in one 64-byte line were measured too: 3 % more heap than one entry per unit, against
+// 24 % for six, and 1.6× the time of six at Blunt 2048²; README.md, Speed.) Blocks come in fixed-size chunks
 // from the CountingResource, are never returned during a frame, and are recycled through a
 // stack of free block ids (4 B per block, stored in each chunk after its blocks), which also
 // spares a pop the wait on a cold, long-freed block that an intrusive free list would have.
