@@ -17,6 +17,17 @@ std::vector<int> allowedCpus();
 // each in turn; its affinity is restored. A CPU it cannot run on gets a negative time.
 std::vector<double> probeCpus(const std::vector<int>& cpus, int tries = 3);
 
+// Seconds the same probe takes on each of `cpus` when all of them run it at once (one thread
+// pinned to each, best of `tries` probes that overlapped every other thread's): beside
+// probeCpus' times alone, how much one busy CPU slows another (a shared core, cache or host).
+// A CPU it cannot run on gets a negative time.
+std::vector<double> probeCpusTogether(const std::vector<int>& cpus, int tries = 3);
+
+// The speedup the probe itself gets from running on every CPU at once, over running alone on
+// the fastest: the sum of fastest-alone / together over the CPUs. A renderer whose frame
+// scales like the probe's work cannot do better on this machine (2 for two equal, idle cores).
+double parallelCeiling(const std::vector<double>& alone, const std::vector<double>& together);
+
 // The index into `seconds` of the smallest non-negative time; -1 when there is none.
 int fastest(const std::vector<double>& seconds);
 

@@ -2,8 +2,14 @@
 
 #include <gtest/gtest.h>
 #include <sched.h>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 
 namespace umvr {
 namespace {
@@ -31,11 +37,67 @@ TEST(CpuChoice, ProbeTimesEveryCpuAndRestoresTheAffinity) {
   EXPECT_EQ(allowedCpus(), before);
 }
 
+// All at once: a time for every allowed CPU (each probe overlapped the others'), a negative
+// one for a CPU that cannot be used, and the caller's affinity untouched.
+TEST(CpuChoice, ProbeTogetherTimesEveryCpu) {
+  std::vector<int> cpus = allowedCpus();
+  const std::vector<int> before = cpus;
+  cpus.push_back(-3);
+  const std::vector<double> seconds = probeCpusTogether(cpus, 2);
+  ASSERT_EQ(seconds.size(), cpus.size());
+  for (std::size_t k = 0; k + 1 < cpus.size(); ++k) {
+    EXPECT_GT(seconds[k], 0.0) << "cpu " << cpus[k];
+    EXPECT_LT(seconds[k], 10.0) << "cpu " << cpus[k];
+  }
+  EXPECT_LT(seconds.back(), 0.0);
+  EXPECT_EQ(allowedCpus(), before);
+}
+
+// The ceiling is each CPU's share of the fastest lone CPU's speed, summed; CPUs without a time
+// add nothing.
+TEST(CpuChoice, CeilingSumsEachCpusSpeedTogetherOverTheFastestAlone) {
+  EXPECT_DOUBLE_EQ(parallelCeiling({0.02, 0.01}, {0.02, 0.0125}), 0.5 + 0.8);
+  EXPECT_DOUBLE_EQ(parallelCeiling({0.01, 0.01}, {0.01, 0.01}), 2.0);
+  EXPECT_DOUBLE_EQ(parallelCeiling({-1, 0.01}, {-1, 0.02}), 0.5);
+  EXPECT_DOUBLE_EQ(parallelCeiling({-1}, {-1}), 0.0);
+}
+
 TEST(CpuChoice, FastestSkipsCpusThatCouldNotBeProbed) {
   EXPECT_EQ(fastest({0.3, -1, 0.2, 0.25}), 2);
   EXPECT_EQ(fastest({-1, 0.5}), 1);
   EXPECT_EQ(fastest({-1, -1}), -1);
   EXPECT_EQ(fastest({}), -1);
+}
+
+// `umvr cpus --json`, which the scaling report reads: one time alone and one together per
+// allowed CPU, and their ceiling; a bad --tries is refused, naming the option.
+TEST(CpusCommand, JsonHasEveryAllowedCpuAloneAndTogether) {
+  const std::string cmd = std::string("'") + UMVR_EXE + "' cpus --json --tries 1";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buf[4096];
+  while (const std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  ASSERT_EQ(::pclose(pipe), 0) << out;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  const std::vector<int> cpus = j.at("cpus").get<std::vector<int>>();
+  EXPECT_EQ(cpus, allowedCpus());
+  ASSERT_EQ(j.at("aloneSeconds").size(), cpus.size());
+  ASSERT_EQ(j.at("togetherSeconds").size(), cpus.size());
+  for (std::size_t k = 0; k < cpus.size(); ++k) {
+    EXPECT_GT(j["aloneSeconds"][k].get<double>(), 0.0);
+    EXPECT_GT(j["togetherSeconds"][k].get<double>(), 0.0);
+  }
+  EXPECT_DOUBLE_EQ(j.at("ceiling").get<double>(), parallelCeiling(j["aloneSeconds"].get<std::vector<double>>(),
+                                                                   j["togetherSeconds"].get<std::vector<double>>()));
+  const std::string bad = std::string("'") + UMVR_EXE + "' cpus --tries 0 2>&1";
+  pipe = ::popen(bad.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  out.clear();
+  while (const std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  const int status = ::pclose(pipe);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << out;
+  EXPECT_NE(out.find("--tries"), std::string::npos) << out;
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 """Speedup against threads (solid) and against MPI ranks of one thread (dashed), one panel per
 dataset, one line per algorithm, from results/scaling/raw/ (written by `make scaling`; the
 median over the cycles of each configuration). The
-dotted diagonal is perfect scaling. Output: plots/out/scaling.png/.svg.
+dotted diagonal is perfect scaling; the star is the machine's own ceiling (`umvr cpus`: a fixed
+probe on every CPU at once against the fastest alone, median over the probes). Output: plots/out/scaling.png/.svg.
 """
 import json
 import statistics
@@ -18,12 +19,16 @@ def main():
     args = parse_args(__doc__)
     raw = Path(args.results) / "scaling" / "raw"
     cycles = defaultdict(lambda: defaultdict(list))  # (dataset, algorithm) -> {(threads, ranks): [seconds]}
+    probes = defaultdict(dict)  # dataset -> {probe as text: (cpu count, ceiling)}
     for p in sorted(raw.glob("*/*/t*-r*-c*.json")):
         try:
             j = json.loads(p.read_text())
             t, rest = p.stem[1:].split("-r")
             r = rest.split("-c")[0]
             cycles[(p.parts[-3], p.parts[-2])][(int(t), int(r))].append(j["renderSeconds"]["median"])
+            if j.get("cpuProbe"):
+                probes[p.parts[-3]][json.dumps(j["cpuProbe"], sort_keys=True)] = \
+                    (len(j["cpuProbe"]["cpus"]), j["cpuProbe"]["ceiling"])
         except (ValueError, KeyError, json.JSONDecodeError) as e:
             fail(f"{p}: malformed scaling result ({e})")
     runs = {key: {cfg: statistics.median(v) for cfg, v in pts.items()} for key, pts in cycles.items()}
@@ -47,6 +52,10 @@ def main():
                         label=f"{DISPLAY.get(algo, algo)} ranks")
             top = max(top, max(threads + ranks))
         ax.plot([1, top], [1, top], ":", color="#888888", label="perfect")
+        if probes.get(d):
+            ncpu = max(n for n, _ in probes[d].values())
+            ax.plot([ncpu], [statistics.median(c for n, c in probes[d].values() if n == ncpu)], "*", color="black",
+                    markersize=11, label="machine ceiling (probe)")
         ax.set_title(d)
         ax.set_xlabel("threads, or MPI ranks of 1 thread")
         ax.set_ylabel("speedup over 1 thread (x)")

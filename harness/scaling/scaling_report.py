@@ -9,6 +9,12 @@ shared VM host) slows them alike; a rerun skips what is there (--force measures 
 `make scaling` (mk/perf.mk); `make scaling THREADS="1 2 4 8" RANKS="1 2 4"` extends the
 table on a bigger machine (a different machine writes under its own host name).
 
+Before each algorithm's cycle, `umvr cpus` times a fixed probe on every CPU alone and on all
+at once: the 1-thread, 1-rank run is pinned to the CPU the probe found fastest (as the
+matrix's cells are), and the probe's own speedup on all CPUs over the fastest alone is the
+machine's ceiling, given beside the renderers' (a virtual CPU the host serves slowly, or two
+that slow each other, cap every renderer alike).
+
 Speedup is the median render wall time (over the cycles) of 1 thread and 1 rank over that of
 the configuration. Peak heap is given at 1 thread and at the most threads run: the
 difference is the per-thread structures of each algorithm (README.md of each says which), and
@@ -20,6 +26,7 @@ import os
 import platform
 import shutil
 import socket
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -43,14 +50,30 @@ def mpirun_prefix(mpirun, ranks):
     return [mpirun, "-np", str(ranks), "--oversubscribe", "--bind-to", "none", "--mca", "mpi_yield_when_idle", "1"], env
 
 
-def measure(a, dataset, algorithm, threads, ranks, out):
+def probe_cpus(a):
+    """`umvr cpus --json`: each CPU's probe time alone and all together, and the ceiling."""
+    proc = subprocess.run([a.umvr, "cpus", "--json"], capture_output=True, text=True)
+    if proc.returncode != 0:
+        fail(f"`umvr cpus --json` failed ({proc.returncode}): {proc.stderr.strip()[-600:]}")
+    return json.loads(proc.stdout)
+
+
+def fastest_cpu(probe):
+    timed = [(s, c) for s, c in zip(probe["aloneSeconds"], probe["cpus"]) if s > 0]
+    return min(timed)[1] if len(timed) > 1 else None
+
+
+def measure(a, dataset, algorithm, threads, ranks, out, probe):
     scene = ["--mesh", dataset, "--dataset", dataset, "--size", f"{a.size}x{a.size}", "--integrator", a.integrator]
     cmd = [a.umvr, "run", "--algorithm", algorithm, *scene, "--threads", str(threads), "--repeat", "1"]
     env = dict(os.environ)
+    pinned = fastest_cpu(probe) if threads == 1 and ranks == 1 and shutil.which("taskset") else None
     if ranks > 1:
         prefix, extra = mpirun_prefix(a.mpirun, ranks)
         cmd = prefix + cmd
         env.update(extra)
+    elif pinned is not None:
+        cmd = ["taskset", "-c", str(pinned)] + cmd
     with tempfile.TemporaryDirectory() as tmp:
         result = Path(tmp) / "r.json"
         proc = subprocess.run(cmd + ["--out", str(result)], capture_output=True, text=True, env=env)
@@ -59,6 +82,8 @@ def measure(a, dataset, algorithm, threads, ranks, out):
         j = json.loads(result.read_text())
     j["scalingCommand"] = " ".join(cmd[cmd.index(a.umvr):]).replace(a.umvr, "umvr")
     j["ranksRequested"] = ranks
+    j["cpuProbe"] = probe
+    j["pinnedCpu"] = pinned
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp_out = out.with_suffix(".tmp")
     tmp_out.write_text(repo_relative(json.dumps(j, indent=2)) + "\n")
@@ -77,6 +102,23 @@ def repo_relative(text):
 
 def fmt_s(x):
     return f"{x:.3f}" if x < 10 else f"{x:.2f}"
+
+
+def ceiling_row(runs, dataset, algorithms, thread_cols, rank_cols):
+    """The probe's speedup on all CPUs (median and range over the probes of this dataset's
+    runs), in the columns that use every CPU: as many threads, or ranks, as there are CPUs."""
+    probes = {json.dumps(j["cpuProbe"], sort_keys=True): j["cpuProbe"] for (d, al, _, _), j in runs.items()
+              if d == dataset and al in algorithms and j.get("cpuProbe")}
+    if not probes:
+        return []
+    ceilings = sorted(p["ceiling"] for p in probes.values())
+    ncpu = len(next(iter(probes.values()))["cpus"])
+    text = f"{statistics.median(ceilings):.2f}x ({ceilings[0]:.2f}-{ceilings[-1]:.2f})"
+    cells = ["machine (probe)"] + ["-"] * len(thread_cols) + ["-"] * len(rank_cols) + ["-"]
+    for k, n in enumerate(thread_cols + rank_cols):
+        if n == ncpu:
+            cells[1 + k] = text
+    return ["| " + " | ".join(cells) + " |"]
 
 
 def main():
@@ -110,10 +152,13 @@ def main():
     if not a.report_only:
         todo = [(d, al, t, r, c) for d in a.datasets for al in a.algorithms for c in range(1, a.repeat + 1)
                 for t, r in configs if a.force or not path(d, al, t, r, c).exists()]
+        probe, probed_for = None, None
         for k, (d, al, t, r, c) in enumerate(todo, 1):
-            print(f"scaling [{k}/{len(todo)}]: {al} on {d} at {a.size}^2, {t} thread(s) x {r} rank(s), cycle {c}",
-                  flush=True)
-            measure(a, d, al, t, r, path(d, al, t, r, c))
+            if probed_for != (d, al, c):  # once per cycle of an algorithm, just before its runs
+                probe, probed_for = probe_cpus(a), (d, al, c)
+            print(f"scaling [{k}/{len(todo)}]: {al} on {d} at {a.size}^2, {t} thread(s) x {r} rank(s), cycle {c}"
+                  f" (probe ceiling {probe['ceiling']:.2f}x)", flush=True)
+            measure(a, d, al, t, r, path(d, al, t, r, c), probe)
 
     # One summary per configuration: the median over its cycles (the JSON of that cycle kept).
     runs, context = {}, None
@@ -141,8 +186,9 @@ def main():
              f"{a.size}^2, {a.integrator}, default views, median of {a.repeat} cycles of one frame each, the "
              "configurations of an algorithm run in turn (wall time of the render; "
              "with ranks, from their common start until rank 0 holds the assembled image). "
-             "Each cell: seconds (speedup over 1 thread, 1 rank). The paper's tables use one thread and one rank."
-             + load_note,
+             "Each cell: seconds (speedup over 1 thread, 1 rank). The 1-thread, 1-rank runs are pinned to the "
+             "CPU `umvr cpus` found fastest just before; the others run unpinned. The paper's tables use one "
+             "thread and one rank." + load_note,
              ""]
     thread_cols = [t for t in a.threads]
     rank_cols = [r for r in a.ranks if r > 1]
@@ -173,7 +219,12 @@ def main():
             else:
                 cells.append("-")
             lines.append("| " + " | ".join(cells) + " |")
+        lines += ceiling_row(runs, d, a.algorithms, thread_cols, rank_cols)
         lines.append("")
+    lines += ["The machine row is `umvr cpus`: a fixed probe (dependent reads over 2 MiB beside a "
+              "floating-point chain, as a cell walk makes) run on every CPU at once against the fastest CPU "
+              "alone, median (range) over the probes taken before the cycles; no renderer can scale "
+              "better than its work scales, and the probe's scales as well as work can here.", ""]
     lines += ["Per-rank time and peak RSS of every ranked run are in its JSON (`ranks`). "
               "Memory per rank: each rank holds the whole mesh and its algorithm's structures for the "
               "pixels it renders (sort-first); see ARCHITECTURE.md §8 for what the design leaves for "
