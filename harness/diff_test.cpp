@@ -572,6 +572,14 @@ TEST(ScriptsOnResults, PeerTableRerunKeepsItsRowsAndSkipsWhatTimedOut) {
   const Result slowAgain = peerTable("b", "--sizes 16 32 --timeout 0.001");
   ASSERT_EQ(slowAgain.status, 0) << slowAgain.output;
   EXPECT_NE(slowAgain.output.find("default-32: done in an earlier run"), std::string::npos) << slowAgain.output;
+  // A later run with more time still skips the larger size, naming the time the run that
+  // timed out had (not its own).
+  const Result longer = peerTable("b", "--sizes 64 --timeout 600");
+  ASSERT_EQ(longer.status, 0) << longer.output;
+  const nlohmann::json three = rows("b");
+  ASSERT_EQ(three.size(), 3u) << three.dump();
+  EXPECT_EQ(three[2]["size"], 64);
+  EXPECT_EQ(three[2]["status"], "skipped: did not end in 0.001 s at 16²") << three[2].dump();
 
   // A run of fewer cells (or one stopped before it reached them) leaves the others' rows.
   const Result fewer = peerTable("a", "--sizes 8");

@@ -275,20 +275,17 @@ def render(umvr, algorithm, scene_args, size, out, stats_path=None, integrator="
     if stats_path:
         cmd += ["--stats", str(stats_path)]
     t0 = time.monotonic()
-    try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=cwd)
-    except subprocess.TimeoutExpired as e:
-        err = e.stderr.decode() if isinstance(e.stderr, bytes) else (e.stderr or "")
-        return RenderResult(False, f"hang (> {timeout:g} s)", time.monotonic() - t0, {}, err)
+    returncode, err, _ = _run_group(cmd, timeout, cwd)
     seconds = time.monotonic() - t0
-    err = p.stderr.strip()
-    if p.returncode < 0:
-        return RenderResult(False, f"crash ({signal.Signals(-p.returncode).name})", seconds, {}, err)
-    if p.returncode == 2:
+    if returncode is None:
+        return RenderResult(False, f"hang (> {timeout:g} s)", seconds, {}, err)
+    if returncode < 0:
+        return RenderResult(False, f"crash ({signal.Signals(-returncode).name})", seconds, {}, err)
+    if returncode == 2:
         msg = err.splitlines()[-1] if err else "rejected"
         return RenderResult(False, "rejected: " + msg.removeprefix("umvr: "), seconds, {}, err)
-    if p.returncode != 0:
-        return RenderResult(False, f"error (exit {p.returncode})", seconds, {}, err)
+    if returncode != 0:
+        return RenderResult(False, f"error (exit {returncode})", seconds, {}, err)
     stats = {}
     if stats_path:
         try:
@@ -333,7 +330,7 @@ def measure(umvr, algorithm, dataset, scene_args, size, image, result, integrato
     for o in options:
         cmd += ["--option", o]
     t0 = time.monotonic()
-    returncode, err, peak_rss = _run_with_rusage(cmd, timeout)
+    returncode, err, peak_rss = _run_group(cmd, timeout)
     if returncode is None:
         return RenderResult(False, f"hang (> {timeout:g} s)", time.monotonic() - t0, {}, err), None, None
     if returncode != 0:
@@ -351,18 +348,36 @@ def measure(umvr, algorithm, dataset, scene_args, size, image, result, integrato
         return RenderResult(False, f"error (unreadable umvr run result: {e})", time.monotonic() - t0, {}, err), None, None
 
 
-def _run_with_rusage(cmd, timeout):
-    """Run cmd; (exit status or None on timeout, stderr, peak RSS bytes from wait4)."""
+def _kill_group(p):
+    try:
+        os.killpg(p.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
+def _run_group(cmd, timeout, cwd=None):
+    """Run cmd in a process group of its own; (exit status, or None when it ran past timeout,
+    stderr, peak RSS bytes from wait4). On a timeout, when this script is interrupted, and once
+    cmd has ended, the whole group is killed, as the matrix does (harness/child_process.cpp): a
+    peer renderer runs under xvfb-run, whose children outlived a killed `umvr run` and kept
+    a CPU busy under the next runs (VTK's ZSweep at Post 1024², 40 minutes)."""
     with tempfile.TemporaryFile() as errf:
-        p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=errf)
-        timer = threading.Timer(timeout, p.kill) if timeout else None
-        if timer:
-            timer.start()
-        _, status, usage = os.wait4(p.pid, 0)
+        p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=errf, cwd=cwd, start_new_session=True)
+        timer = threading.Timer(timeout, _kill_group, (p,)) if timeout else None
+        try:
+            if timer:
+                timer.start()
+            _, status, usage = os.wait4(p.pid, 0)
+        except BaseException:
+            _kill_group(p)
+            p.wait()
+            raise
+        finally:
+            timed_out = bool(timer) and not timer.is_alive()
+            if timer:
+                timer.cancel()
         p.returncode = os.waitstatus_to_exitcode(status)
-        timed_out = bool(timer) and not timer.is_alive()
-        if timer:
-            timer.cancel()
+        _kill_group(p)  # whatever of its group is left
         errf.seek(0)
         err = errf.read().decode(errors="replace").strip()
     return (None if timed_out else p.returncode), err, usage.ru_maxrss * 1024

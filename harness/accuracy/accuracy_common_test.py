@@ -2,8 +2,10 @@
 """accuracy_common: results name paths inside the source tree relative to it (ctest
 accuracy_common_test; the umvr binary from $UMVR, else build/bin/umvr)."""
 import json
+import os
 import sys
 import tempfile
+import time
 import unittest
 from pathlib import Path
 
@@ -34,6 +36,41 @@ class RenderStats(unittest.TestCase):
             self.assertEqual(written["mesh"], "tests/data/unstructured/hollow-sphere.off")
             self.assertEqual(r.stats["mesh"], written["mesh"])
             self.assertNotIn(str(SOURCE_DIR), stats_path.read_text())
+
+
+def gone(pid):
+    """Whether process pid has ended (a zombie that nobody reaped has ended too)."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] == "Z"
+    except FileNotFoundError:
+        return True
+
+
+class ProcessGroup(unittest.TestCase):
+    """A run that leaves a child behind (a peer under xvfb-run does) must not leave it running:
+    neither when it times out nor when it ends."""
+
+    def run_leaving_a_child(self, then, timeout):
+        with tempfile.TemporaryDirectory() as tmp:
+            fake, pid_file = Path(tmp) / "umvr", Path(tmp) / "child.pid"
+            fake.write_text(f"#!/bin/sh\nsleep 300 &\necho $! > {pid_file}\n{then}\n")
+            fake.chmod(0o755)
+            r = render(str(fake), "vfray", [], 8, Path(tmp) / "x.exr", timeout=timeout)
+            pid = int(pid_file.read_text())
+        deadline = time.monotonic() + 10
+        while not gone(pid) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        self.assertTrue(gone(pid), f"the run's child {pid} is still running")
+        return r
+
+    def test_timeout_kills_the_whole_group(self):
+        r = self.run_leaving_a_child("sleep 300", timeout=1)
+        self.assertEqual(r.status, "hang (> 1 s)")
+
+    def test_a_finished_run_leaves_nothing_behind(self):
+        r = self.run_leaving_a_child("exit 0", timeout=60)
+        self.assertTrue(r.ok, r.status)
 
 
 if __name__ == "__main__":

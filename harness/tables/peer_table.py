@@ -13,6 +13,7 @@ for the peer gallery (plots/plot_peer_gallery.py). Float images stay in build/pe
 """
 import argparse
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -78,7 +79,10 @@ def main():
         pending = earlier_rows(results / "peers.json", args.repeat, None)
         for ds in datasets:
             for size in sorted(args.sizes):
-                measured = measure_cell(umvr, ds, size, args, work, results, notes, done, report["rows"], context)
+                # A renderer that timed out at a smaller size, in this run or (unless --force) in
+                # one before it, is not tried again.
+                seen = report["rows"] + ([] if args.force else list(pending.values()))
+                measured = measure_cell(umvr, ds, size, args, work, results, notes, done, seen, context)
                 report["rows"] += measured
                 for row in measured:
                     pending.pop((row["dataset"], row["size"], row["algorithm"]), None)
@@ -143,11 +147,15 @@ def shared_cpu(row):
 
 
 def too_slow_before(rows, dataset, size, algo):
-    """A smaller image of the same dataset that this renderer did not finish in the time allowed."""
-    for r in rows:
-        if (r["dataset"], r["algorithm"]) == (dataset, algo) and r["size"] < size and \
-                str(r["status"]).startswith(("hang", "skipped")):
-            return r["size"]
+    """Why this renderer is not tried at this size: the status a skipped row gets when a
+    smaller image of the same dataset did not finish in the time that run allowed, or None."""
+    mine = [r for r in rows if (r["dataset"], r["algorithm"]) == (dataset, algo) and r["size"] < size]
+    for r in sorted(mine, key=lambda r: r["size"]):
+        hang = re.fullmatch(r"hang \(> (.+) s\)", str(r["status"]))
+        if hang:
+            return f"skipped: did not end in {hang.group(1)} s at {r['size']}²"
+        if str(r["status"]).startswith("skipped: did not end"):
+            return r["status"]  # the same reason, from the size it was first seen at
     return None
 
 
@@ -161,8 +169,7 @@ def measure_cell(umvr, ds, size, args, work, results, notes, done, earlier, cont
             rows.append(done[(ds.name, size, algo)])
         elif slow is not None:
             rows.append({"dataset": ds.name, "size": size, "algorithm": algo, "peer": algo in PEERS,
-                         "status": f"skipped: did not end in {args.timeout:g} s at {slow}²", "vtkWarnings": None,
-                         "measuredWith": context})
+                         "status": slow, "vtkWarnings": None, "measuredWith": context})
         else:
             rows.append(None)
             todo.append(algo)
