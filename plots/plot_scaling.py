@@ -24,14 +24,19 @@ def main():
         try:
             j = json.loads(p.read_text())
             t, rest = p.stem[1:].split("-r")
-            r = rest.split("-c")[0]
-            cycles[(p.parts[-3], p.parts[-2])][(int(t), int(r))].append(j["renderSeconds"]["median"])
+            r, c = rest.split("-c")
+            cycles[(p.parts[-3], p.parts[-2])][(int(t), int(r))].append((int(c), j["renderSeconds"]["median"]))
             if j.get("cpuProbe"):
                 probes[p.parts[-3]][json.dumps(j["cpuProbe"], sort_keys=True)] = \
                     (len(j["cpuProbe"]["cpus"]), j["cpuProbe"]["ceiling"])
         except (ValueError, KeyError, json.JSONDecodeError) as e:
             fail(f"{p}: malformed scaling result ({e})")
-    runs = {key: {cfg: statistics.median(v) for cfg, v in pts.items()} for key, pts in cycles.items()}
+    # Speedup as in results/scaling.md: the median of each cycle's own ratio to the 1-thread run.
+    runs = {}
+    for key, pts in cycles.items():
+        base = dict(pts.get((1, 1), []))
+        runs[key] = {cfg: statistics.median(base[c] / sec for c, sec in v if c in base)
+                     for cfg, v in pts.items() if any(c in base for c, _ in v)}
     if not runs:
         fail(f"missing input: no results under {raw} (run `make scaling`)")
     plt = pyplot()
@@ -42,13 +47,12 @@ def main():
         for (ds, algo), pts in sorted(runs.items(), key=lambda kv: algo_key(kv[0][1])):
             if ds != d or (1, 1) not in pts:
                 continue
-            base = pts[(1, 1)]
             threads = sorted(t for t, r in pts if r == 1)
             ranks = sorted(r for t, r in pts if t == 1)
             colour = COLOURS.get(algo)
-            ax.plot(threads, [base / pts[(t, 1)] for t in threads], "-o", color=colour, label=f"{DISPLAY.get(algo, algo)} threads")
+            ax.plot(threads, [pts[(t, 1)] for t in threads], "-o", color=colour, label=f"{DISPLAY.get(algo, algo)} threads")
             if len(ranks) > 1:
-                ax.plot(ranks, [base / pts[(1, r)] for r in ranks], "--s", color=colour, mfc="none",
+                ax.plot(ranks, [pts[(1, r)] for r in ranks], "--s", color=colour, mfc="none",
                         label=f"{DISPLAY.get(algo, algo)} ranks")
             top = max(top, max(threads + ranks))
         ax.plot([1, top], [1, top], ":", color="#888888", label="perfect")

@@ -15,8 +15,8 @@ matrix's cells are), and the probe's own speedup on all CPUs over the fastest al
 machine's ceiling, given beside the renderers' (a virtual CPU the host serves slowly, or two
 that slow each other, cap every renderer alike).
 
-Speedup is the median render wall time (over the cycles) of 1 thread and 1 rank over that of
-the configuration. Peak heap is given at 1 thread and at the most threads run: the
+Speedup is the median over the cycles of the render wall time of 1 thread and 1 rank over
+that of the configuration in the same cycle; the seconds shown are the medians over cycles. Peak heap is given at 1 thread and at the most threads run: the
 difference is the per-thread structures of each algorithm (README.md of each says which), and
 it can be negative, where threads cut the frame into pieces whose structures are smaller than
 the whole frame's (ZSweep's bands hold the pixel lists of their own rows)."""
@@ -104,6 +104,14 @@ def fmt_s(x):
     return f"{x:.3f}" if x < 10 else f"{x:.2f}"
 
 
+def speedup(base, run):
+    """The median over the cycles of base's time over run's in the same cycle: a cycle's runs
+    are seconds apart, so the host's drift between cycles (up to 1.4x for one configuration
+    here) cancels."""
+    common = sorted(set(base["cycleSeconds"]) & set(run["cycleSeconds"]))
+    return statistics.median(base["cycleSeconds"][c] / run["cycleSeconds"][c] for c in common)
+
+
 def ceiling_row(runs, dataset, algorithms, thread_cols, rank_cols):
     """The probe's speedup on all CPUs (median and range over the probes of this dataset's
     runs), in the columns that use every CPU: as many threads, or ranks, as there are CPUs."""
@@ -165,11 +173,12 @@ def main():
     for d in a.datasets:
         for al in a.algorithms:
             for t, r in configs:
-                cycles = [json.loads(p.read_text()) for c in range(1, a.repeat + 1) if (p := path(d, al, t, r, c)).exists()]
-                if cycles:
-                    cycles.sort(key=lambda j: j["renderSeconds"]["median"])
+                by_cycle = {c: json.loads(p.read_text()) for c in range(1, a.repeat + 1)
+                            if (p := path(d, al, t, r, c)).exists()}
+                if by_cycle:
+                    cycles = sorted(by_cycle.values(), key=lambda j: j["renderSeconds"]["median"])
                     j = dict(cycles[len(cycles) // 2])
-                    j["cycleSeconds"] = [x["renderSeconds"]["median"] for x in cycles]
+                    j["cycleSeconds"] = {c: x["renderSeconds"]["median"] for c, x in by_cycle.items()}
                     runs[(d, al, t, r)] = j
                     context = context or j.get("context")
     if not runs:
@@ -186,7 +195,8 @@ def main():
              f"{a.size}^2, {a.integrator}, default views, median of {a.repeat} cycles of one frame each, the "
              "configurations of an algorithm run in turn (wall time of the render; "
              "with ranks, from their common start until rank 0 holds the assembled image). "
-             "Each cell: seconds (speedup over 1 thread, 1 rank). The 1-thread, 1-rank runs are pinned to the "
+             "Each cell: seconds, median over the cycles (speedup over 1 thread, 1 rank: the median of "
+             "the cycles' own ratios, so that the host's drift between cycles cancels). The 1-thread, 1-rank runs are pinned to the "
              "CPU `umvr cpus` found fastest just before; the others run unpinned. The paper's tables use one "
              "thread and one rank." + load_note,
              ""]
@@ -202,7 +212,6 @@ def main():
             base = runs.get((d, al, 1, 1))
             if not base:
                 continue
-            t1 = base["renderSeconds"]["median"]
             cells = [DISPLAY.get(al, al)]
             for t, r in [(t, 1) for t in thread_cols] + [(1, r) for r in rank_cols]:
                 j = runs.get((d, al, t, r))
@@ -212,7 +221,7 @@ def main():
                 s = j["renderSeconds"]["median"]
                 used = j.get("threads", t)
                 note = f" ({used} used)" if used != t else ""
-                cells.append(f"{fmt_s(s)} ({t1 / s:.2f}x){note}" if (t, r) != (1, 1) else fmt_s(s))
+                cells.append(f"{fmt_s(s)} ({speedup(base, j):.2f}x){note}" if (t, r) != (1, 1) else fmt_s(s))
             most = runs.get((d, al, thread_cols[-1], 1))
             if most and thread_cols[-1] > 1:
                 cells.append(f"{base['heap']['peakBytes'] / 1e6:.1f} -> {most['heap']['peakBytes'] / 1e6:.1f} MB")
@@ -223,8 +232,9 @@ def main():
         lines.append("")
     lines += ["The machine row is `umvr cpus`: a fixed probe (dependent reads over 2 MiB beside a "
               "floating-point chain, as a cell walk makes) run on every CPU at once against the fastest CPU "
-              "alone, median (range) over the probes taken before the cycles; no renderer can scale "
-              "better than its work scales, and the probe's scales as well as work can here.", ""]
+              "alone, median (range) over the probes taken before the cycles. A renderer whose work stays "
+              "the same when the frame is cut cannot beat it; one whose pieces' working sets shrink (ZSweep's "
+              "bands, ME-Ray's per-thread face stores) can, through the caches.", ""]
     lines += ["Per-rank time and peak RSS of every ranked run are in its JSON (`ranks`). "
               "Memory per rank: each rank holds the whole mesh and its algorithm's structures for the "
               "pixels it renders (sort-first); see ARCHITECTURE.md §8 for what the design leaves for "

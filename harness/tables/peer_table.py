@@ -26,6 +26,7 @@ from make_tables import CONTENDED_ABOVE, frame_excess  # noqa: E402  (one rule f
 
 PEERS = ["vtk-bunyk", "vtk-zsweep"]
 PEER_CONTENDED_ABOVE = 0.10
+DATASETS = ["blunt", "spx", "post"]  # the default cells, in table order
 DISPLAY = {"vfray": "VF-Ray", "bunyk": "Bunyk", "zsweep": "ZSweep", "vtk-bunyk": "VTK Bunyk",
            "vtk-zsweep": "VTK ZSweep", "meray": "ME-Ray", "emeray": "EME-Ray"}
 
@@ -37,7 +38,7 @@ def warnings_in(stderr):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--umvr", help="umvr binary (default: $UMVR, else build/bin/umvr)")
-    ap.add_argument("--datasets", nargs="+", default=["blunt", "spx", "post"])
+    ap.add_argument("--datasets", nargs="+", default=DATASETS)
     ap.add_argument("--sizes", nargs="+", type=int, default=[512, 1024, 2048])
     ap.add_argument("--algorithms", nargs="*", default=["vfray", "bunyk", "zsweep"],
                     help="our renderers measured in the same run, for comparison")
@@ -57,6 +58,7 @@ def main():
         try:
             report = json.loads(path.read_text())
             args.repeat = report["repeat"]
+            report["rows"] = in_table_order(report["rows"])
             write_atomic(Path(args.results) / "peers.md", markdown(report, args))
         except (OSError, json.JSONDecodeError, KeyError) as e:
             fail(f"{path}: {e}")
@@ -96,8 +98,9 @@ def main():
 
 
 def in_table_order(rows):
-    """Rows by dataset (in the order they first appear), size, then ours before the peers."""
-    datasets = list(dict.fromkeys(r["dataset"] for r in rows))
+    """Rows by dataset (the default datasets in their order, then others as they first appear),
+    size, then ours before the peers: the same table whichever run measured a row last."""
+    datasets = list(dict.fromkeys(DATASETS + [r["dataset"] for r in rows]))
     return sorted(rows, key=lambda r: (datasets.index(r["dataset"]), r["size"], bool(r.get("peer"))))
 
 
