@@ -455,12 +455,17 @@ int runMatrix(const MatrixArgs& a) {
       rss["baselinePeakBytes"] = nullptr;  // baseline failed: no difference can be given
     }
     if (cell->run.counters == "cachegrind") rss["note"] = "includes valgrind's own memory; not for memory tables";
-    if (!record(cell->resultPath, o.result)) break;
+    // An interrupted measurement of a cell that had a result (a rerun for contention or a
+    // new revision) leaves that result: the rerun runs it again either way, and meanwhile
+    // the tables keep the cell (an interrupt had cost ZSweep's SPX 8192² its 25-minute result).
+    const bool keepEarlier = o.interrupted && existingStatus(cell->resultPath) == "ok";
+    if (!keepEarlier && !record(cell->resultPath, o.result)) break;
     eta.done(etaCellOf(*cell), std::chrono::duration<double>(Clock::now() - cellStart).count(),
              o.ok ? renderTotal(o.result) : -1);
     if (o.result.contains("child") && o.result["child"].value("timedOut", false)) learn(*cell, o.result);
     if (o.interrupted) {
-      report(cell->key + ": INTERRUPTED (recorded; a rerun runs it again)");
+      report(cell->key + (keepEarlier ? ": INTERRUPTED (its earlier result kept; a rerun measures it again)"
+                                      : ": INTERRUPTED (recorded; a rerun runs it again)"));
       break;
     }
     ++finished;

@@ -437,6 +437,25 @@ TEST_F(HarnessTest, KilledMatrixLeavesNoProcessAndTheRerunFinishes) {
     EXPECT_EQ(readJson(path("raw/kill/reference/cube/16.json"))["status"], "ok");
     EXPECT_NE(rerun.outputTail.find("1 already done"), std::string::npos) << rerun.outputTail;
   }
+  // Interrupting the measurement of a cell that has a result (here --force; a rerun for
+  // contention or a new revision alike) keeps that result.
+  const json before = readJson(path("raw/kill/reference/cube/16.json"));
+  std::vector<std::string> forced = args;
+  forced.push_back("--force");
+  const pid_t pid = spawnUmvr(forced, path("kill.log"));
+  bool running = false;
+  for (int i = 0; i < 600 && !running; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(path("raw/kill/reference/cube"), ec))
+      running |= e.path().filename().string().rfind("16.json.child-", 0) == 0;
+  }
+  ASSERT_TRUE(running) << readText(path("kill.log"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGTERM);
+  EXPECT_EQ(waitFor(pid), 128 + SIGTERM) << readText(path("kill.log"));
+  EXPECT_EQ(readJson(path("raw/kill/reference/cube/16.json")), before) << readText(path("kill.log"));
+  EXPECT_NE(readText(path("kill.log")).find("its earlier result kept"), std::string::npos) << readText(path("kill.log"));
 }
 
 // `make reproduce-tables` stops at a build error instead of running an old binary.
