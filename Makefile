@@ -55,8 +55,12 @@ build-asan: deps $(ASAN_BUILD)/CMakeCache.txt
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# intercept_tls_get_addr=0: GCC 12's LeakSanitizer, with Debian 12's glibc, can read a stale
+# dynamic-TLS entry at exit and crash its tracer ("Tracer caught signal 11"; seen in
+# Cli.BackgroundMakesAnOpaqueImage once OpenEXR's threads had run), which fails the run although
+# nothing leaked. Leaks are still checked; only pointers held in dynamic TLS are not roots.
 test-asan: build-asan
-	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 UMVR_SANITIZED=1 ctest --output-on-failure -j $(JOBS)
+	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1 UMVR_SANITIZED=1 ctest --output-on-failure -j $(JOBS)
 
 run: build
 	$(UMVR) demo --out-dir results/run
