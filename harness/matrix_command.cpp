@@ -457,7 +457,7 @@ int runMatrix(const MatrixArgs& a) {
     if (cell->run.counters == "cachegrind") rss["note"] = "includes valgrind's own memory; not for memory tables";
     // An interrupted measurement of a cell that had a result (a rerun for contention or a
     // new revision) leaves that result: the rerun runs it again either way, and meanwhile
-    // the tables keep the cell (an interrupt had cost ZSweep's SPX 8192² its 25-minute result).
+    // the tables keep the cell (an interrupt had cost ZSweep's SPX 8192² its 23-minute result).
     const bool keepEarlier = o.interrupted && existingStatus(cell->resultPath) == "ok";
     if (!keepEarlier && !record(cell->resultPath, o.result)) break;
     eta.done(etaCellOf(*cell), std::chrono::duration<double>(Clock::now() - cellStart).count(),
