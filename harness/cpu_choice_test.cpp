@@ -21,13 +21,14 @@ TEST(CpuChoice, AllowedCpusHoldTheOneWeRunOn) {
   EXPECT_NE(std::find(cpus.begin(), cpus.end(), sched_getcpu()), cpus.end());
 }
 
-// Every allowed CPU gets a time, a CPU that cannot be used gets a negative one, and the
-// caller's affinity is what it was.
-TEST(CpuChoice, ProbeTimesEveryCpuAndRestoresTheAffinity) {
+// Every allowed CPU gets a time from `probe`, a CPU that cannot be used (`bad`) a negative one,
+// and the caller's affinity is what it was.
+template <class Probe>
+void expectATimePerAllowedCpu(Probe probe, int bad) {
   std::vector<int> cpus = allowedCpus();
   const std::vector<int> before = cpus;
-  cpus.push_back(CPU_SETSIZE + 7);
-  const std::vector<double> seconds = probeCpus(cpus, 1);
+  cpus.push_back(bad);
+  const std::vector<double> seconds = probe(cpus);
   ASSERT_EQ(seconds.size(), cpus.size());
   for (std::size_t k = 0; k + 1 < cpus.size(); ++k) {
     EXPECT_GT(seconds[k], 0.0) << "cpu " << cpus[k];
@@ -37,20 +38,13 @@ TEST(CpuChoice, ProbeTimesEveryCpuAndRestoresTheAffinity) {
   EXPECT_EQ(allowedCpus(), before);
 }
 
-// All at once: a time for every allowed CPU (each probe overlapped the others'), a negative
-// one for a CPU that cannot be used, and the caller's affinity untouched.
+TEST(CpuChoice, ProbeTimesEveryCpuAndRestoresTheAffinity) {
+  expectATimePerAllowedCpu([](const std::vector<int>& cpus) { return probeCpus(cpus, 1); }, CPU_SETSIZE + 7);
+}
+
+// All at once (each counted probe overlapped the others').
 TEST(CpuChoice, ProbeTogetherTimesEveryCpu) {
-  std::vector<int> cpus = allowedCpus();
-  const std::vector<int> before = cpus;
-  cpus.push_back(-3);
-  const std::vector<double> seconds = probeCpusTogether(cpus, 2);
-  ASSERT_EQ(seconds.size(), cpus.size());
-  for (std::size_t k = 0; k + 1 < cpus.size(); ++k) {
-    EXPECT_GT(seconds[k], 0.0) << "cpu " << cpus[k];
-    EXPECT_LT(seconds[k], 10.0) << "cpu " << cpus[k];
-  }
-  EXPECT_LT(seconds.back(), 0.0);
-  EXPECT_EQ(allowedCpus(), before);
+  expectATimePerAllowedCpu([](const std::vector<int>& cpus) { return probeCpusTogether(cpus, 2); }, -3);
 }
 
 // The ceiling is each CPU's share of the fastest lone CPU's speed, summed; CPUs without a time

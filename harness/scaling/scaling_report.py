@@ -109,6 +109,8 @@ def speedup(base, run):
     are seconds apart, so the host's drift between cycles (up to 1.4x for one configuration
     here) cancels."""
     common = sorted(set(base["cycleSeconds"]) & set(run["cycleSeconds"]))
+    if not common:  # no cycle ran both: the ratio of the medians
+        return base["renderSeconds"]["median"] / run["renderSeconds"]["median"]
     return statistics.median(base["cycleSeconds"][c] / run["cycleSeconds"][c] for c in common)
 
 
