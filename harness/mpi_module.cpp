@@ -71,15 +71,29 @@ int umvr_mpi_queue_next() {
 
 void umvr_mpi_barrier() { MPI_Barrier(MPI_COMM_WORLD); }
 
-// Sum `count` floats of every rank into rank 0's `data` (in place), in chunks below 2^30.
-void umvr_mpi_sum_to_root(float* data, std::uint64_t count) {
-  int rank = 0;
+// Sum `count` floats of every rank into rank 0's `data`, rank by rank, in messages of
+// `chunkCount` floats (the same on every rank) received into rank 0's `scratch` of that many
+// (null on the others, which send). Not MPI_Reduce: its
+// root allocated a temporary of the message's size in every call, and on this VM the first
+// touch of those fresh pages made the first frames' 16 MB reduce take 60-100 ms against
+// 4 ms once the allocator reused them; a scratch the session touched before the frame costs
+// the same in every frame.
+void umvr_mpi_sum_to_root(float* data, std::uint64_t count, float* scratch, std::uint64_t chunkCount) {
+  int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  constexpr std::uint64_t kChunk = std::uint64_t(1) << 28;
-  for (std::uint64_t at = 0; at < count; at += kChunk) {
-    const int n = int(count - at < kChunk ? count - at : kChunk);
-    if (rank == 0) MPI_Reduce(MPI_IN_PLACE, data + at, n, MPI_FLOAT, MPI_SUM, 0, MPI_COMM_WORLD);
-    else MPI_Reduce(data + at, nullptr, n, MPI_FLOAT, MPI_SUM, 0, MPI_COMM_WORLD);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const std::uint64_t chunk = chunkCount == 0 ? 1 : chunkCount < (std::uint64_t(1) << 30) ? chunkCount : (std::uint64_t(1) << 30);
+  for (std::uint64_t at = 0; at < count; at += chunk) {
+    const int n = int(count - at < chunk ? count - at : chunk);
+    if (rank != 0) {
+      MPI_Send(data + at, n, MPI_FLOAT, 0, 0, MPI_COMM_WORLD);
+      continue;
+    }
+    for (int from = 1; from < size; ++from) {
+      MPI_Recv(scratch, n, MPI_FLOAT, from, 0, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      float* out = data + at;
+      for (int i = 0; i < n; ++i) out[i] += scratch[i];
+    }
   }
 }
 

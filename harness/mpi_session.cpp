@@ -13,7 +13,7 @@ struct MpiSession::Api {
   void (*queueStart)();
   int (*queueNext)();
   void (*barrier)();
-  void (*sumToRoot)(float*, std::uint64_t);
+  void (*sumToRoot)(float*, std::uint64_t, float*, std::uint64_t);
   void (*gatherText)(const char*, std::uint64_t, void (*)(void*, int, const char*, std::uint64_t), void*);
   double (*max)(double);
   void (*finalize)();
@@ -47,7 +47,10 @@ std::unique_ptr<MpiSession> MpiSession::fromEnvironment() {
 }
 
 MpiSession::MpiSession(std::unique_ptr<Api> api, int rank, int size, bool queue)
-    : api_(std::move(api)), rank_(rank), size_(size), queue_(queue) {}
+    : api_(std::move(api)), rank_(rank), size_(size), queue_(queue) {
+  // Touched here (value-initialised), before any timed frame.
+  if (rank_ == 0 && size_ > 1) assemblyScratch_.assign(kAssemblyMessageFloats, 0.0f);
+}
 
 void MpiSession::start(int pieces) {
   pieces_ = pieces;
@@ -69,7 +72,8 @@ void MpiSession::barrier() const { api_->barrier(); }
 
 void MpiSession::assembleOnRoot(Image& image) const {
   if (image.width() > 0 && image.height() > 0)
-    api_->sumToRoot(image.pixel(0, 0), std::uint64_t(image.width()) * std::uint64_t(image.height()) * 4);
+    api_->sumToRoot(image.pixel(0, 0), std::uint64_t(image.width()) * std::uint64_t(image.height()) * 4,
+                    root() ? assemblyScratch_.data() : nullptr, kAssemblyMessageFloats);
 }
 
 std::vector<std::string> MpiSession::gatherOnRoot(const std::string& text) const {

@@ -39,8 +39,11 @@ class MpiSession : public PieceQueue {
   int next() override;
 
   void barrier() const;
-  // Rank 0's image becomes the sum of every rank's (each rank's share of the frame).
+  // Rank 0's image becomes the sum of every rank's (each rank's share of the frame), received
+  // rank by rank in messages of kAssemblyMessageFloats.
   void assembleOnRoot(Image& image) const;
+  // 8 MiB: a 1024² RGBA float image in two messages.
+  static constexpr std::size_t kAssemblyMessageFloats = std::size_t(1) << 21;
   // Every rank's text, in rank order, on rank 0 (empty elsewhere).
   std::vector<std::string> gatherOnRoot(const std::string& text) const;
   double maxOverRanks(double value) const;
@@ -52,6 +55,9 @@ class MpiSession : public PieceQueue {
   int rank_ = 0, size_ = 1;
   bool queue_ = false;
   std::mutex claim_;
+  // Rank 0's receive buffer for the assembly, held for the session and counted in rank 0's
+  // peak RSS, not in any renderer's memory.
+  mutable std::vector<float> assemblyScratch_;
   int pieces_ = 0;
   std::uint64_t piecesClaimed_ = 0;
 };

@@ -92,6 +92,25 @@ TEST_P(TwoRanks, GiveTheImageOfOneProcess) {
 INSTANTIATE_TEST_SUITE_P(EveryAlgorithm, TwoRanks, ::testing::Values("vfray", "bunyk", "meray", "emeray", "zsweep"),
                          [](const auto& info) { return std::string(info.param); });
 
+// An image larger than one assembly message (the last one partial) comes together whole.
+TEST(MpiSession, AnImageOfSeveralMessagesIsAssembledWhole) {
+  const fs::path dir = fs::temp_directory_path() / ("umvr_mpi_large_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::size_t pixels = MpiSession::kAssemblyMessageFloats / 4 * 5 / 2;  // 2.5 messages
+  const int width = 1000, height = int(pixels / 1000);
+  const std::string scene = " --algorithm bunyk --mesh builtin:cube-4-tet5 --integrator psi1024 --size " +
+                            std::to_string(width) + "x" + std::to_string(height);
+  for (const char* name : {"one", "two"}) {
+    const std::string cmd = std::string(name[0] == 't' ? mpirun(2) : "") + "'" UMVR_EXE "' render" + scene +
+                            " --out '" + (dir / name).string() + ".pfm' 2>'" + (dir / name).string() + ".log'";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << "\n" << readFile(dir / (std::string(name) + ".log"));
+  }
+  const std::string one = readFile(dir / "one.pfm");
+  ASSERT_GT(one.size(), std::size_t(width) * std::size_t(height) * 3 * sizeof(float));
+  EXPECT_TRUE(readFile(dir / "two.pfm") == one) << "2 ranks differ from one process";
+  fs::remove_all(dir);
+}
+
 // umvr run under mpirun: one result, written by rank 0, with every rank's timings.
 TEST(TwoRanksRun, RecordPerRankTimeAndPeakRss) {
   const fs::path dir = fs::temp_directory_path() / ("umvr_mpi_run_test_" + std::to_string(getpid()));
