@@ -4,7 +4,7 @@ present) and against MPI ranks (1 thread each), per algorithm, on the Blunt Fin 
 1024^2, with the machine named. Each measurement is one `umvr run` of one frame (under
 `mpirun -np R` for R ranks) kept as JSON in
 results/scaling/raw/<dataset>/<algorithm>/t<T>-r<R>-c<K>.json. The configurations of one
-algorithm are run in turn, --repeat cycles of them, so that a machine whose speed drifts (a
+algorithm are run in turn, --repeat cycles of them (5), so that a machine whose speed drifts (a
 shared VM host) slows them alike; a rerun skips what is there (--force measures again). Run by
 `make scaling` (mk/perf.mk); `make scaling THREADS="1 2 4 8" RANKS="1 2 4"` extends the
 table on a bigger machine (a different machine writes under its own host name).
@@ -140,7 +140,7 @@ def main():
     ap.add_argument("--size", type=int, default=1024)
     ap.add_argument("--threads", nargs="+", type=int, default=list(range(1, (os.cpu_count() or 1) + 1)))
     ap.add_argument("--ranks", nargs="+", type=int, default=[1, 2])
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--integrator", default="psi1024")
     ap.add_argument("--results", default="results/scaling")
     ap.add_argument("--out", default="results/scaling.md")
