@@ -51,5 +51,7 @@ endif()
 # The accuracy scripts' shared module (Python; runs the built umvr).
 add_test(NAME accuracy_common_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/accuracy_common_test.py)
 set_tests_properties(accuracy_common_test PROPERTIES ENVIRONMENT "UMVR=$<TARGET_FILE:umvr>")
+# make perf's rounds and their ratios (harness/perf/perf_report.py).
+add_test(NAME perf_report_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/perf/perf_report_test.py)
 # The figures' reader of the committed tables (plots/plot_common.py).
 add_test(NAME plot_common_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/plots/plot_common_test.py)

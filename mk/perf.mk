@@ -8,13 +8,14 @@
 # (-march=native, build dir build-native); `make perf NATIVE=1` measures that build.
 NATIVE_BUILD ?= build-native
 PERF_SIZE    ?= 512
-PERF_REPEAT  ?= 5
+PERF_REPEAT  ?= 3
+PERF_ROUNDS  ?= 3
 PERF_CALLGRIND_SIZE ?= $(PERF_SIZE)
 
 .PHONY: perf build-native
 
 perf: $(if $(NATIVE),build-native,build) datasets
-	$(PY) harness/perf/perf_report.py --umvr $(if $(NATIVE),$(NATIVE_BUILD)/bin/umvr,$(UMVR)) --size $(PERF_SIZE) --callgrind-size $(PERF_CALLGRIND_SIZE) --repeat $(PERF_REPEAT) \
+	$(PY) harness/perf/perf_report.py --umvr $(if $(NATIVE),$(NATIVE_BUILD)/bin/umvr,$(UMVR)) --size $(PERF_SIZE) --callgrind-size $(PERF_CALLGRIND_SIZE) --repeat $(PERF_REPEAT) --rounds $(PERF_ROUNDS) \
 	  $(if $(DATASETS),--datasets $(DATASETS)) $(if $(ALGORITHMS),--algorithms $(ALGORITHMS))
 
 $(NATIVE_BUILD)/CMakeCache.txt:

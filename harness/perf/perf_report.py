@@ -1,16 +1,29 @@
 #!/usr/bin/python3
 """results/perf.md: per algorithm, one thread, psi1024, each dataset at one size: CPU time per
-cell step (median of the repeats, `umvr run --counters none`) and instructions per cell step
-(the render alone under callgrind, `umvr run --counters cachegrind --repeat 1`), with the
-commit and build each number came from. Callgrind may run a smaller image of the same view
-(--callgrind-size) when the full size takes too long under it; its per-step counts are then
-those of that size, and the table says so. Run by `make perf` (mk/perf.mk)."""
+cell step and instructions per cell step (the render alone under callgrind, `umvr run
+--counters cachegrind --repeat 1`), with the commit and build each number came from. Callgrind
+may run a smaller image of the same view (--callgrind-size) when the full size takes too long
+under it; its per-step counts are then those of that size, and the table says so.
+
+The timed runs (`umvr run --counters none`, --repeat frames each) go in rounds: each round runs
+every algorithm once, pinned to the CPU that `umvr cpus` found fastest at the round's start,
+and the table gives each algorithm's median over the rounds and its ratio to the first
+algorithm as the median of the rounds' own ratios. The host of a VM changes speed from minute
+to minute (VF-Ray's Blunt 512² frame measured 0.41 s in one unrounded run and 0.28 s a few
+minutes later): algorithms measured one after the other would compare those minutes, the
+rounds compare algorithms. Run by `make perf` (mk/perf.mk)."""
 import argparse
 import json
 import os
+import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scaling"))
+from scaling_report import fastest_cpu, probe_cpus  # noqa: E402  (one probe for every report)
 
 ALGORITHMS = ["vfray", "bunyk", "meray", "emeray", "zsweep"]
 KEEP_MARKER = "<!-- make perf keeps what follows -->"
@@ -21,12 +34,32 @@ def fail(msg):
     sys.exit(1)
 
 
-def run(umvr, args, out):
-    proc = subprocess.run([umvr, "run", *args, "--out", out], capture_output=True, text=True)
+def run(umvr, args, out, cpu=None):
+    cmd = [umvr, "run", *args, "--out", out]
+    if cpu is not None:
+        cmd = ["taskset", "-c", str(cpu)] + cmd
+    proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         fail(f"`umvr run {' '.join(args)}` failed ({proc.returncode}): {proc.stderr.strip()[-400:]}")
     with open(out) as f:
         return json.load(f)
+
+
+def schedule(datasets, algorithms, rounds):
+    """The timed runs in order: per dataset, `rounds` rounds that each visit every algorithm."""
+    return [(d, r, al) for d in datasets for r in range(rounds) for al in algorithms]
+
+
+def summarize(seconds, baseline):
+    """seconds: {algorithm: [seconds per round]}. Each algorithm's median over the rounds, and
+    its ratio to `baseline` as the median of the rounds' own ratios (None for a round either
+    did not run)."""
+    out = {}
+    for al, xs in seconds.items():
+        ratios = [x / b for x, b in zip(xs, seconds.get(baseline, [])) if x is not None and b]
+        done = [x for x in xs if x is not None]
+        out[al] = (statistics.median(done) if done else None, statistics.median(ratios) if ratios else None)
+    return out
 
 
 def main():
@@ -36,43 +69,61 @@ def main():
     ap.add_argument("--algorithms", nargs="+", default=ALGORITHMS)
     ap.add_argument("--size", type=int, default=512)
     ap.add_argument("--callgrind-size", type=int, default=0, help="image side under callgrind (default: --size)")
-    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--repeat", type=int, default=3, help="frames per timed run")
+    ap.add_argument("--rounds", type=int, default=3, help="rounds of timed runs, every algorithm once in each")
     ap.add_argument("--integrator", default="psi1024")
     ap.add_argument("--out", default="results/perf.md")
     a = ap.parse_args()
     cgSize = a.callgrind_size or a.size
     if a.size < 1 or cgSize < 1:
         fail(f"--size {a.size} / --callgrind-size {cgSize}: must be positive")
+    if a.rounds < 1 or a.repeat < 1:
+        fail(f"--rounds {a.rounds} / --repeat {a.repeat}: must be positive")
     if not os.access(a.umvr, os.X_OK):
         fail(f"{a.umvr}: no umvr executable (run `make build`)")
     for d in a.datasets:
         if not os.path.exists(f"datasets/data/{d}.vtk"):
             fail(f"datasets/data/{d}.vtk missing (run `make datasets`)")
-    rows, context = [], None
+    scenes = {}
+    for d in a.datasets:
+        scenes[d] = ["--mesh", f"datasets/data/{d}.vtk", "--dataset", d, "--integrator", a.integrator, "--threads", "1"]
+        if os.path.exists(f"datasets/tf/{d}.tf"):
+            scenes[d] += ["--tf", f"datasets/tf/{d}.tf"]
+    timed, cpu, context = {}, None, None
     with tempfile.TemporaryDirectory() as tmp:
+        for d, r, algo in schedule(a.datasets, a.algorithms, a.rounds):
+            if algo == a.algorithms[0]:  # a round starts: every run of it on the CPU found fastest now
+                cpu = fastest_cpu(probe_cpus(a)) if shutil.which("taskset") else None
+            print(f"perf: {algo} on {d} at {a.size}^2, round {r + 1} of {a.rounds}"
+                  f"{'' if cpu is None else f' (CPU {cpu})'}", flush=True)
+            j = run(a.umvr, ["--algorithm", algo, *scenes[d], "--size", f"{a.size}x{a.size}", "--repeat",
+                             str(a.repeat), "--counters", "none"], f"{tmp}/t.json", cpu)
+            timed.setdefault((d, algo), []).append(j)
+            context = context or j["context"]
+        rows = []
         for d in a.datasets:
-            scene = ["--mesh", f"datasets/data/{d}.vtk", "--dataset", d, "--integrator", a.integrator, "--threads", "1"]
-            if os.path.exists(f"datasets/tf/{d}.tf"):
-                scene += ["--tf", f"datasets/tf/{d}.tf"]
+            cpuSeconds = {al: [j["renderCpuSeconds"]["median"] for j in timed[(d, al)]] for al in a.algorithms}
+            summary = summarize(cpuSeconds, a.algorithms[0])
             for algo in a.algorithms:
-                print(f"perf: {algo} on {d} at {a.size}^2 (callgrind {cgSize}^2)", flush=True)
-                timed = run(a.umvr, ["--algorithm", algo, *scene, "--size", f"{a.size}x{a.size}", "--repeat",
-                                     str(a.repeat), "--counters", "none"], f"{tmp}/t.json")
-                counted = run(a.umvr, ["--algorithm", algo, *scene, "--size", f"{cgSize}x{cgSize}", "--repeat", "1",
+                print(f"perf: {algo} on {d} under callgrind at {cgSize}^2", flush=True)
+                counted = run(a.umvr, ["--algorithm", algo, *scenes[d], "--size", f"{cgSize}x{cgSize}", "--repeat", "1",
                                        "--counters", "cachegrind"], f"{tmp}/c.json")
-                steps, cgSteps = timed["frame"]["cellSteps"], counted["frame"]["cellSteps"]
+                first = timed[(d, algo)][0]
+                steps, cgSteps = first["frame"]["cellSteps"], counted["frame"]["cellSteps"]
                 if steps == 0 or cgSteps == 0 or (cgSize == a.size and cgSteps != steps):
                     fail(f"{algo} on {d}: cell steps {steps} and {cgSteps} (timed, counted)")
                 ev = counted["simulatedCache"]["events"]
-                context = context or timed["context"]
-                rows.append((timed["displayName"], d, steps, timed["renderCpuSeconds"]["median"],
-                             timed["renderSeconds"]["median"], cgSteps, ev["Ir"], ev.get("D1mr", 0) + ev.get("D1mw", 0),
-                             ev.get("DLmr", 0) + ev.get("DLmw", 0)))
+                wall = statistics.median(j["renderSeconds"]["median"] for j in timed[(d, algo)])
+                rows.append((first["displayName"], d, steps, *summary[algo], wall, cgSteps, ev["Ir"],
+                             ev.get("D1mr", 0) + ev.get("D1mw", 0), ev.get("DLmr", 0) + ev.get("DLmw", 0)))
     c = context
     lines = [
         "# Per-step cost of every renderer (issue 11)", "",
         f"One thread, `{a.integrator}`, {a.size}x{a.size}, the datasets' default views and transfer functions. "
-        f"CPU time: median of {a.repeat} frames (process CPU time around the render); instructions and simulated "
+        f"CPU time: process CPU time around the render, median of {a.repeat} frames per run and over {a.rounds} "
+        f"rounds that each ran every algorithm once, pinned to the CPU `umvr cpus` found fastest at the round's "
+        f"start; × {rows[0][0] if rows else 'the first'}: the median of the rounds' own ratios (the host's speed "
+        "drifts between minutes; within a round the algorithms share them). Instructions and simulated "
         f"D1/LL misses (reads + writes; cache model in harness/cachegrind.cpp): the render alone under callgrind "
         f"(`umvr run --counters cachegrind`) at {cgSize}x{cgSize}"
         f"{' of the same view (the full size takes too long under callgrind), per step of that image' if cgSize != a.size else ''}"
@@ -81,13 +132,13 @@ def main():
         f"{'' if cgSize == a.size else ' PERF_CALLGRIND_SIZE=' + str(cgSize)}` at git {c['gitSha']}, "
         f"{c.get('build', 'portable')} build, {c['compiler']}, flags `{c['flags']}`, CPU {c['cpu']} "
         f"({c['hardwareThreads']} hardware threads), host {c['host']}.", "",
-        "| algorithm | dataset | cell steps | CPU ns/step | render CPU s | render wall s | callgrind steps "
-        "| instructions/step | D1 misses/step | LL misses/step |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|",
+        f"| algorithm | dataset | cell steps | CPU ns/step | render CPU s | × {rows[0][0] if rows else 'first'} (CPU) "
+        "| render wall s | callgrind steps | instructions/step | D1 misses/step | LL misses/step |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
-    for name, d, steps, cpu, wall, cgSteps, ir, d1, ll in rows:
-        lines.append(f"| {name} | {d} | {steps} | {1e9 * cpu / steps:.1f} | {cpu:.3f} | {wall:.3f} | {cgSteps} "
-                     f"| {ir / cgSteps:.0f} | {d1 / cgSteps:.2f} | {ll / cgSteps:.3f} |")
+    for name, d, steps, cpu, ratio, wall, cgSteps, ir, d1, ll in rows:
+        lines.append(f"| {name} | {d} | {steps} | {1e9 * cpu / steps:.1f} | {cpu:.3f} | {ratio:.2f} | {wall:.3f} "
+                     f"| {cgSteps} | {ir / cgSteps:.0f} | {d1 / cgSteps:.2f} | {ll / cgSteps:.3f} |")
     # Notes below the marker (targets, comparisons measured by other commands) survive a rerun.
     kept = ""
     if os.path.exists(a.out):

@@ -1,0 +1,38 @@
+#!/usr/bin/python3
+"""perf_report's rounds: every algorithm once per round before the next round, and ratios taken
+within rounds, so that a host that slows down between rounds moves no ratio."""
+import sys
+import unittest
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from perf_report import schedule, summarize  # noqa: E402
+
+
+class Rounds(unittest.TestCase):
+    def test_each_round_runs_every_algorithm_before_the_next(self):
+        order = schedule(["blunt", "spx"], ["vfray", "bunyk", "zsweep"], 2)
+        self.assertEqual(len(order), 12)
+        self.assertEqual(order[:6], [("blunt", 0, "vfray"), ("blunt", 0, "bunyk"), ("blunt", 0, "zsweep"),
+                                     ("blunt", 1, "vfray"), ("blunt", 1, "bunyk"), ("blunt", 1, "zsweep")])
+        self.assertTrue(all(d == "spx" for d, _, _ in order[6:]))
+
+    def test_ratios_are_taken_within_rounds(self):
+        # The host runs 2x slower in round 2: bunyk is 1.5x vfray in every round.
+        s = summarize({"vfray": [1.0, 2.0, 1.1], "bunyk": [1.5, 3.0, 1.65]}, "vfray")
+        self.assertAlmostEqual(s["bunyk"][1], 1.5)
+        self.assertAlmostEqual(s["vfray"][1], 1.0)
+        self.assertAlmostEqual(s["bunyk"][0], 1.65)  # median seconds over the rounds
+        # Ratio of the medians would say 1.65 / 1.1 = 1.5 here too, but not when the slow round
+        # falls on one algorithm's median: the rounds' ratios do not depend on it.
+        s = summarize({"vfray": [1.0, 1.0, 3.0], "bunyk": [2.0, 6.0, 6.0]}, "vfray")
+        self.assertAlmostEqual(s["bunyk"][1], 2.0)
+
+    def test_a_round_without_the_baseline_gives_no_ratio(self):
+        s = summarize({"vfray": [None, 1.0], "bunyk": [1.0, None]}, "vfray")
+        self.assertIsNone(s["bunyk"][1])
+        self.assertEqual(s["bunyk"][0], 1.0)
+
+
+if __name__ == "__main__":
+    unittest.main()
