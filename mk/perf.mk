@@ -1,7 +1,7 @@
 #   make perf [NATIVE=1] [PERF_SIZE=N]  results/perf.md: CPU ns and callgrind instructions per cell step
 #   make scaling [THREADS="1 2"] [RANKS="1 2"]  results/scaling.md + plots/out/scaling.png: speedup against threads and MPI ranks
 #   make build-native                     the benchmark build (-march=native) in build-native/
-# Per-step cost (issue 11): `make perf` writes results/perf.md (harness/perf/perf_report.py):
+# Per-step cost (issue 11): `make perf` writes results/perf.md and each algorithm README's rows (harness/perf/perf_report.py):
 # every algorithm, one thread, psi1024, Blunt and SPX at PERF_SIZE (default 512), CPU time
 # and callgrind instructions per cell step (PERF_CALLGRIND_SIZE=N: a smaller image of the same view
 # under callgrind, when the full size takes too long there). `make build-native` is the benchmark build

@@ -11,7 +11,9 @@ and the table gives each algorithm's median over the rounds and its ratio to the
 algorithm as the median of the rounds' own ratios. The host of a VM changes speed from minute
 to minute (VF-Ray's Blunt 512² frame measured 0.41 s in one unrounded run and 0.28 s a few
 minutes later): algorithms measured one after the other would compare those minutes, the
-rounds compare algorithms. Run by `make perf` (mk/perf.mk)."""
+rounds compare algorithms. Each algorithm's README gets its rows between the markers
+README_BEGIN and README_END (--readmes-only writes them from an existing results/perf.md).
+Run by `make perf` (mk/perf.mk)."""
 import argparse
 import json
 import os
@@ -26,7 +28,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scaling"))
 from scaling_report import fastest_cpu, probe_cpus  # noqa: E402  (one probe for every report)
 
 ALGORITHMS = ["vfray", "bunyk", "meray", "emeray", "zsweep"]
+DISPLAY = {"vfray": "VF-Ray", "bunyk": "Bunyk", "meray": "ME-Ray", "emeray": "EME-Ray", "zsweep": "ZSweep"}
 KEEP_MARKER = "<!-- make perf keeps what follows -->"
+# Each algorithm's README holds its rows of the table between these lines (rewritten by each run).
+README_BEGIN = "<!-- make perf writes from here -->"
+README_END = "<!-- make perf writes up to here -->"
 
 
 def fail(msg):
@@ -62,6 +68,46 @@ def summarize(seconds, baseline):
     return out
 
 
+def update_readme(path, block):
+    """Replace the text between README_BEGIN and README_END in `path` with `block`; False (and
+    nothing written) when the file lacks the pair."""
+    if not os.path.isfile(path):
+        return False
+    with open(path) as f:
+        text = f.read()
+    begin, end = text.find(README_BEGIN), text.find(README_END)
+    if begin < 0 or end < begin:
+        return False
+    new = text[:begin + len(README_BEGIN)] + "\n" + block.rstrip("\n") + "\n" + text[end:]
+    with open(path + ".tmp", "w") as f:
+        f.write(new)
+    os.replace(path + ".tmp", path)
+    return True
+
+
+def write_readmes(perf_md, algorithms_dir):
+    """Each algorithm's rows of perf_md's table, with its header and the sentence naming the
+    commit, into that algorithm's README (results/perf.md is the one source)."""
+    with open(perf_md) as f:
+        text = f.read().split(KEEP_MARKER)[0]
+    table = [line for line in text.splitlines() if line.startswith("|")]
+    made = next((line for line in text.splitlines() if line.startswith("Made by")), "")
+    if len(table) < 3:
+        fail(f"{perf_md}: no table")
+    header, rule, body = table[0], table[1], table[2:]
+    names = {v: k for k, v in DISPLAY.items()}
+    for algo in {names.get(row.split("|")[1].strip()) for row in body} - {None}:
+        own = [row for row in body if names.get(row.split("|")[1].strip()) == algo]
+        block = [f"From results/perf.md, {made[0].lower() + made[1:] if made else 'made by `make perf`.'} "
+                 "That file says how each column is measured (CPU time in rounds that ran every algorithm in "
+                 "turn; instructions and misses under callgrind).", "", header, rule, *own]
+        readme = os.path.join(algorithms_dir, algo, "README.md")
+        if update_readme(readme, "\n".join(block)):
+            print(f"perf: wrote {readme}")
+        else:
+            print(f"perf: {readme} has no '{README_BEGIN}' ... '{README_END}' pair; not written", file=sys.stderr)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--umvr", default=os.environ.get("UMVR", "build/bin/umvr"))
@@ -73,7 +119,14 @@ def main():
     ap.add_argument("--rounds", type=int, default=3, help="rounds of timed runs, every algorithm once in each")
     ap.add_argument("--integrator", default="psi1024")
     ap.add_argument("--out", default="results/perf.md")
+    ap.add_argument("--algorithms-dir", default=str(Path(__file__).resolve().parents[2] / "algorithms"),
+                    help="where each algorithm's README.md gets its rows")
+    ap.add_argument("--readmes-only", action="store_true",
+                    help="measure nothing: write each README's rows from the existing --out")
     a = ap.parse_args()
+    if a.readmes_only:
+        write_readmes(a.out, a.algorithms_dir)
+        return
     cgSize = a.callgrind_size or a.size
     if a.size < 1 or cgSize < 1:
         fail(f"--size {a.size} / --callgrind-size {cgSize}: must be positive")
@@ -114,7 +167,7 @@ def main():
                     fail(f"{algo} on {d}: cell steps {steps} and {cgSteps} (timed, counted)")
                 ev = counted["simulatedCache"]["events"]
                 wall = statistics.median(j["renderSeconds"]["median"] for j in timed[(d, algo)])
-                rows.append((first["displayName"], d, steps, *summary[algo], wall, cgSteps, ev["Ir"],
+                rows.append((algo, first["displayName"], d, steps, *summary[algo], wall, cgSteps, ev["Ir"],
                              ev.get("D1mr", 0) + ev.get("D1mw", 0), ev.get("DLmr", 0) + ev.get("DLmw", 0)))
     c = context
     lines = [
@@ -122,7 +175,7 @@ def main():
         f"One thread, `{a.integrator}`, {a.size}x{a.size}, the datasets' default views and transfer functions. "
         f"CPU time: process CPU time around the render, median of {a.repeat} frames per run and over {a.rounds} "
         f"rounds that each ran every algorithm once, pinned to the CPU `umvr cpus` found fastest at the round's "
-        f"start; × {rows[0][0] if rows else 'the first'}: the median of the rounds' own ratios (the host's speed "
+        f"start; × {rows[0][1] if rows else 'the first'}: the median of the rounds' own ratios (the host's speed "
         "drifts between minutes; within a round the algorithms share them). Instructions and simulated "
         f"D1/LL misses (reads + writes; cache model in harness/cachegrind.cpp): the render alone under callgrind "
         f"(`umvr run --counters cachegrind`) at {cgSize}x{cgSize}"
@@ -132,11 +185,11 @@ def main():
         f"{'' if cgSize == a.size else ' PERF_CALLGRIND_SIZE=' + str(cgSize)}` at git {c['gitSha']}, "
         f"{c.get('build', 'portable')} build, {c['compiler']}, flags `{c['flags']}`, CPU {c['cpu']} "
         f"({c['hardwareThreads']} hardware threads), host {c['host']}.", "",
-        f"| algorithm | dataset | cell steps | CPU ns/step | render CPU s | × {rows[0][0] if rows else 'first'} (CPU) "
+        f"| algorithm | dataset | cell steps | CPU ns/step | render CPU s | × {rows[0][1] if rows else 'first'} (CPU) "
         "| render wall s | callgrind steps | instructions/step | D1 misses/step | LL misses/step |",
         "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
-    for name, d, steps, cpu, ratio, wall, cgSteps, ir, d1, ll in rows:
+    for algo, name, d, steps, cpu, ratio, wall, cgSteps, ir, d1, ll in rows:
         lines.append(f"| {name} | {d} | {steps} | {1e9 * cpu / steps:.1f} | {cpu:.3f} | {ratio:.2f} | {wall:.3f} "
                      f"| {cgSteps} | {ir / cgSteps:.0f} | {d1 / cgSteps:.2f} | {ll / cgSteps:.3f} |")
     # Notes below the marker (targets, comparisons measured by other commands) survive a rerun.
@@ -151,6 +204,7 @@ def main():
         f.write("\n".join(lines) + "\n" + kept)
     os.replace(a.out + ".tmp", a.out)
     print(f"perf: wrote {a.out}")
+    write_readmes(a.out, a.algorithms_dir)
 
 
 if __name__ == "__main__":

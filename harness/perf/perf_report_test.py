@@ -2,11 +2,12 @@
 """perf_report's rounds: every algorithm once per round before the next round, and ratios taken
 within rounds, so that a host that slows down between rounds moves no ratio."""
 import sys
+import tempfile
 import unittest
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from perf_report import schedule, summarize  # noqa: E402
+from perf_report import KEEP_MARKER, README_BEGIN, README_END, schedule, summarize, write_readmes  # noqa: E402
 
 
 class Rounds(unittest.TestCase):
@@ -32,6 +33,30 @@ class Rounds(unittest.TestCase):
         s = summarize({"vfray": [None, 1.0], "bunyk": [1.0, None]}, "vfray")
         self.assertIsNone(s["bunyk"][1])
         self.assertEqual(s["bunyk"][0], 1.0)
+
+
+class Readmes(unittest.TestCase):
+    def test_each_readme_gets_its_own_rows_between_the_markers(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            perf = Path(tmp) / "perf.md"
+            perf.write_text("# x\n\nMade by `make perf` at git abc, portable build.\n\n| algorithm | dataset | s |\n"
+                            "|---|---|---:|\n| VF-Ray | blunt | 1 |\n| Bunyk | blunt | 2 |\n| VF-Ray | spx | 3 |\n\n"
+                            f"{KEEP_MARKER}\n| Bunyk | note | 9 |\n")
+            for algo in ("vfray", "bunyk", "zsweep"):
+                (Path(tmp) / algo).mkdir()
+            (Path(tmp) / "vfray" / "README.md").write_text(f"head\n{README_BEGIN}\nold\n{README_END}\ntail\n")
+            (Path(tmp) / "bunyk" / "README.md").write_text("no markers here\n")
+            (Path(tmp) / "zsweep" / "README.md").write_text(f"{README_BEGIN}\n{README_END}\n")
+            write_readmes(str(perf), tmp)
+            vf = (Path(tmp) / "vfray" / "README.md").read_text()
+            self.assertTrue(vf.startswith("head\n") and vf.endswith(f"{README_END}\ntail\n"))
+            self.assertIn("| VF-Ray | blunt | 1 |\n| VF-Ray | spx | 3 |", vf)
+            self.assertNotIn("Bunyk", vf)
+            self.assertNotIn("old", vf)
+            self.assertIn("at git abc", vf)
+            self.assertEqual((Path(tmp) / "bunyk" / "README.md").read_text(), "no markers here\n")
+            # No rows for ZSweep in the table: its block is left as it was.
+            self.assertEqual((Path(tmp) / "zsweep" / "README.md").read_text(), f"{README_BEGIN}\n{README_END}\n")
 
 
 if __name__ == "__main__":
