@@ -1,10 +1,10 @@
 #!/usr/bin/python3
 """results/scaling.md: render time and speedup against threads (1, 2, ... up to the cores
 present) and against MPI ranks (1 thread each), per algorithm, on the Blunt Fin and SPX at
-1024^2, with the machine named. Each measurement is one `umvr run` of one frame (under
+1024^2, with the machine named. Each measurement is one `umvr run` of --frames frames (3; under
 `mpirun -np R` for R ranks) kept as JSON in
 results/scaling/raw/<dataset>/<algorithm>/t<T>-r<R>-c<K>.json. The configurations of one
-algorithm are run in turn, --repeat cycles of them (5), so that a machine whose speed drifts (a
+algorithm are run in turn, --repeat cycles of them (3), so that a machine whose speed drifts (a
 shared VM host) slows them alike; a rerun skips what is there (--force measures again). Run by
 `make scaling` (mk/perf.mk); `make scaling THREADS="1 2 4 8" RANKS="1 2 4"` extends the
 table on a bigger machine (a different machine writes under its own host name).
@@ -65,7 +65,7 @@ def fastest_cpu(probe):
 
 def measure(a, dataset, algorithm, threads, ranks, out, probe):
     scene = ["--mesh", dataset, "--dataset", dataset, "--size", f"{a.size}x{a.size}", "--integrator", a.integrator]
-    cmd = [a.umvr, "run", "--algorithm", algorithm, *scene, "--threads", str(threads), "--repeat", "1"]
+    cmd = [a.umvr, "run", "--algorithm", algorithm, *scene, "--threads", str(threads), "--repeat", str(a.frames)]
     env = dict(os.environ)
     pinned = fastest_cpu(probe) if threads == 1 and ranks == 1 and shutil.which("taskset") else None
     if ranks > 1:
@@ -140,7 +140,10 @@ def main():
     ap.add_argument("--size", type=int, default=1024)
     ap.add_argument("--threads", nargs="+", type=int, default=list(range(1, (os.cpu_count() or 1) + 1)))
     ap.add_argument("--ranks", nargs="+", type=int, default=[1, 2])
-    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--repeat", type=int, default=3, help="cycles of every configuration")
+    ap.add_argument("--frames", type=int, default=3,
+                    help="frames per run, the median one kept: a process's first frame also pays one-time costs "
+                         "(fresh pages of per-frame structures, MPI's first messages) that no thread count shares")
     ap.add_argument("--integrator", default="psi1024")
     ap.add_argument("--results", default="results/scaling")
     ap.add_argument("--out", default="results/scaling.md")
@@ -153,15 +156,23 @@ def main():
         fail("mpirun not found (install openmpi-bin, or pass --ranks 1)")
     if 1 not in a.threads:
         fail("--threads must include 1 (the baseline of every speedup)")
+    if a.repeat < 1 or a.frames < 1:
+        fail(f"--repeat {a.repeat} / --frames {a.frames}: must be positive")
     host = socket.gethostname() or "host"
     raw = Path(a.results) / "raw"
     configs = [(t, 1) for t in a.threads] + [(1, r) for r in a.ranks if r > 1]
     def path(d, al, t, r, c):
         return raw / d / al / f"t{t}-r{r}-c{c}.json"
 
+    def measured(p):  # a result of this many frames per run (a rerun with other --frames measures again)
+        try:
+            return json.loads(p.read_text()).get("parameters", {}).get("repeat") == a.frames
+        except (OSError, ValueError):
+            return False
+
     if not a.report_only:
         todo = [(d, al, t, r, c) for d in a.datasets for al in a.algorithms for c in range(1, a.repeat + 1)
-                for t, r in configs if a.force or not path(d, al, t, r, c).exists()]
+                for t, r in configs if a.force or not measured(path(d, al, t, r, c))]
         probe, probed_for = None, None
         for k, (d, al, t, r, c) in enumerate(todo, 1):
             if probed_for != (d, al, c):  # once per cycle of an algorithm, just before its runs
@@ -194,7 +205,8 @@ def main():
              f"Written by `make scaling` (harness/scaling/scaling_report.py) from `{raw}/`. "
              f"Machine: {ctx.get('cpu', platform.processor() or 'unknown')}, {os.cpu_count()} logical cores "
              f"(host `{ctx.get('host', host)}`); git {ctx.get('gitSha', '?')}, build {ctx.get('build', '?')}. "
-             f"{a.size}^2, {a.integrator}, default views, median of {a.repeat} cycles of one frame each, the "
+             f"{a.size}^2, {a.integrator}, default views, median of {a.repeat} cycles of one run each, a run's time "
+             f"its median of {a.frames} frames, the "
              "configurations of an algorithm run in turn (wall time of the render; "
              "with ranks, from their common start until rank 0 holds the assembled image). "
              "Each cell: seconds, median over the cycles (speedup over 1 thread, 1 rank: the median of "
