@@ -73,11 +73,10 @@ void umvr_mpi_barrier() { MPI_Barrier(MPI_COMM_WORLD); }
 
 // Sum `count` floats of every rank into rank 0's `data`, rank by rank, in messages of
 // `chunkCount` floats (the same on every rank) received into rank 0's `scratch` of that many
-// (null on the others, which send). Not MPI_Reduce: its
-// root allocated a temporary of the message's size in every call, and on this VM the first
-// touch of those fresh pages made the first frames' 16 MB reduce take 60-100 ms against
-// 4 ms once the allocator reused them; a scratch the session touched before the frame costs
-// the same in every frame.
+// (null on the others, which send). Not MPI_Reduce: its root allocated a temporary of the
+// message's size in every call, and on this VM the first touch of those fresh pages made the
+// first frames' 16 MB reduce take 60-100 ms against 4 ms once the allocator reused them; a
+// scratch the session touched before the frame costs the same in every frame.
 void umvr_mpi_sum_to_root(float* data, std::uint64_t count, float* scratch, std::uint64_t chunkCount) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);

@@ -37,7 +37,8 @@ class TileGrid {
   // tiles of at most maxTileSize, about 32 per thread or more: the last piece a thread
   // or rank takes decides when the frame ends (VF-Ray, Blunt 1024², two ranks: with 8 per
   // thread, 16 tiles of 256², one rank waited 0.09 s of a 0.7 s frame for the other; with 32, 64
-  // tiles, they ended 2 ms apart, for 21 % more faces created at tile borders).
+  // tiles, they ended 2 ms apart, for 11 % more faces created at tile borders than with 16
+  // tiles, 21 % more than with one).
   static TileGrid forThreads(int imageWidth, int imageHeight, int threads, int maxTileSize) {
     if (threads <= 1) return whole(imageWidth, imageHeight);
     const double perTile = double(imageWidth) * double(imageHeight) / (32.0 * threads);
