@@ -88,6 +88,8 @@ def update_readme(path, block):
 def write_readmes(perf_md, algorithms_dir):
     """Each algorithm's rows of perf_md's table, with its header and the sentence naming the
     commit, into that algorithm's README (results/perf.md is the one source)."""
+    if not os.path.isfile(perf_md):
+        fail(f"{perf_md}: not found (run `make perf`)")
     with open(perf_md) as f:
         text = f.read().split(KEEP_MARKER)[0]
     table = [line for line in text.splitlines() if line.startswith("|")]
