@@ -51,6 +51,8 @@ endif()
 # The accuracy scripts' shared module (Python; runs the built umvr).
 add_test(NAME accuracy_common_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/accuracy_common_test.py)
 set_tests_properties(accuracy_common_test PROPERTIES ENVIRONMENT "UMVR=$<TARGET_FILE:umvr>")
+# make scaling's rerun rule (harness/scaling/scaling_report.py).
+add_test(NAME scaling_report_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scaling/scaling_report_test.py)
 # make perf's rounds and their ratios (harness/perf/perf_report.py).
 add_test(NAME perf_report_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/perf/perf_report_test.py)
 # The figures' reader of the committed tables (plots/plot_common.py).

@@ -63,6 +63,15 @@ def fastest_cpu(probe):
     return min(timed)[1] if len(timed) > 1 else None
 
 
+def measured(path, frames):
+    """Whether `path` holds a result of `frames` frames per run: a rerun with another --frames
+    (or over a partial or unreadable file) measures again."""
+    try:
+        return json.loads(Path(path).read_text()).get("parameters", {}).get("repeat") == frames
+    except (OSError, ValueError, AttributeError):
+        return False
+
+
 def measure(a, dataset, algorithm, threads, ranks, out, probe):
     scene = ["--mesh", dataset, "--dataset", dataset, "--size", f"{a.size}x{a.size}", "--integrator", a.integrator]
     cmd = [a.umvr, "run", "--algorithm", algorithm, *scene, "--threads", str(threads), "--repeat", str(a.frames)]
@@ -164,15 +173,10 @@ def main():
     def path(d, al, t, r, c):
         return raw / d / al / f"t{t}-r{r}-c{c}.json"
 
-    def measured(p):  # a result of this many frames per run (a rerun with other --frames measures again)
-        try:
-            return json.loads(p.read_text()).get("parameters", {}).get("repeat") == a.frames
-        except (OSError, ValueError):
-            return False
 
     if not a.report_only:
         todo = [(d, al, t, r, c) for d in a.datasets for al in a.algorithms for c in range(1, a.repeat + 1)
-                for t, r in configs if a.force or not measured(path(d, al, t, r, c))]
+                for t, r in configs if a.force or not measured(path(d, al, t, r, c), a.frames)]
         probe, probed_for = None, None
         for k, (d, al, t, r, c) in enumerate(todo, 1):
             if probed_for != (d, al, c):  # once per cycle of an algorithm, just before its runs
