@@ -107,6 +107,17 @@ TEST(MpiSession, AnImageOfSeveralMessagesIsAssembledWhole) {
   }
   const std::string one = readFile(dir / "one.pfm");
   ASSERT_GT(one.size(), std::size_t(width) * std::size_t(height) * 3 * sizeof(float));
+  // The mesh must show in the last, partial message's rows too (whichever way PFM orders the
+  // rows), or a lost last message would go unseen: the first and last rows past two messages.
+  const std::size_t rowBytes = std::size_t(width) * 3 * sizeof(float);
+  const std::size_t data = one.size() - std::size_t(height) * rowBytes;
+  const std::size_t tailRows = std::size_t(height) - 2 * (MpiSession::kAssemblyMessageFloats / 4) / std::size_t(width);
+  auto drawn = [&](std::size_t firstRow) {
+    for (std::size_t b = data + firstRow * rowBytes; b < data + (firstRow + tailRows) * rowBytes; ++b)
+      if (one[b] != 0) return true;
+    return false;
+  };
+  EXPECT_TRUE(drawn(0) && drawn(std::size_t(height) - tailRows)) << "the mesh misses the last message's rows";
   EXPECT_TRUE(readFile(dir / "two.pfm") == one) << "2 ranks differ from one process";
   fs::remove_all(dir);
 }

@@ -173,7 +173,6 @@ def main():
     def path(d, al, t, r, c):
         return raw / d / al / f"t{t}-r{r}-c{c}.json"
 
-
     if not a.report_only:
         todo = [(d, al, t, r, c) for d in a.datasets for al in a.algorithms for c in range(1, a.repeat + 1)
                 for t, r in configs if a.force or not measured(path(d, al, t, r, c), a.frames)]
