@@ -22,23 +22,26 @@
 namespace umvr {
 
 const std::vector<AlgorithmEntry>& algorithms() {
+  // Every renderer's revision rose by one at stop 11, when the shared integrator took an inline
+  // exponential and the shared edge test an inline filter (algorithms/common/README.md): the
+  // same images to 1 ULP of exp, 5-10 % fewer instructions a step for each of them.
   static const std::vector<AlgorithmEntry> table = {
       {"reference", "Reference", "brute force: every candidate cell clipped per ray in long double", makeReference},
 #if UMVR_HAVE_VFRAY
-      {"vfray", "VF-Ray", "visible-face driven ray casting (Ribeiro et al. 2007)", makeVfRay},
+      {"vfray", "VF-Ray", "visible-face driven ray casting (Ribeiro et al. 2007)", makeVfRay, 2},
 #endif
 #if UMVR_HAVE_BUNYK
-      {"bunyk", "Bunyk", "ray casting with precomputed faces (Bunyk, Kaufman, Silva 1997)", makeBunyk},
+      {"bunyk", "Bunyk", "ray casting with precomputed faces (Bunyk, Kaufman, Silva 1997)", makeBunyk, 2},
 #endif
 #if UMVR_HAVE_MERAY
-      {"meray", "ME-Ray", "memory-efficient ray casting (Pina et al. 2007)", makeMeRay},
+      {"meray", "ME-Ray", "memory-efficient ray casting (Pina et al. 2007)", makeMeRay, 2},
 #endif
 #if UMVR_HAVE_EMERAY
-      {"emeray", "EME-Ray", "ME-Ray without a face store (Pina et al. 2007)", makeEmeRay},
+      {"emeray", "EME-Ray", "ME-Ray without a face store (Pina et al. 2007)", makeEmeRay, 2},
 #endif
 #if UMVR_HAVE_ZSWEEP
       // 2: units in blocks of six (stop 8).
-      {"zsweep", "ZSweep", "sweep-plane cell projection (Farias, Mitchell, Silva 2000)", makeZSweep, 2},
+      {"zsweep", "ZSweep", "sweep-plane cell projection (Farias, Mitchell, Silva 2000)", makeZSweep, 3},
 #endif
   };
   return table;

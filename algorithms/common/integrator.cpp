@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "error.h"
 
@@ -151,10 +152,14 @@ const char* integratorName(IntegratorKind k) {
 }
 
 Integrator::Integrator(IntegratorKind kind, TransferFunction tf, bool earlyTermination)
-    : kind_(kind), tf_(std::move(tf)), earlyTermination_(earlyTermination) {
+    : kind_(kind),
+      tf_(std::move(tf)),
+      earlyTermination_(earlyTermination),
+      terminationAlpha_(earlyTermination ? 0.999 : 2.0) {
   const auto& P = tf_.points();
   const TfSample zero{0, 0, 0, 0};
   intervals_.push_back({P.front().s, {P.front().r, P.front().g, P.front().b, P.front().tau}, zero});
+  breaks_.push_back(std::numeric_limits<double>::quiet_NaN());
   for (std::size_t k = 0; k < P.size(); ++k) {
     breaks_.push_back(P[k].s);
     const TfPoint& lo = P[k];
@@ -166,6 +171,7 @@ Integrator::Integrator(IntegratorKind kind, TransferFunction tf, bool earlyTermi
     }
     intervals_.push_back(iv);
   }
+  breaks_.push_back(std::numeric_limits<double>::quiet_NaN());
   if (kind == IntegratorKind::Psi512 || kind == IntegratorKind::Psi1024) {
     tableSize_ = kind == IntegratorKind::Psi512 ? 512 : 1024;
     const int n = tableSize_;

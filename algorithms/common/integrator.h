@@ -13,7 +13,7 @@
 //             tested 1e-12), of the weights 1.5e-12 (1e-10), of whole segments through
 //             steep ramps, jumps and 500 points 6.9e-11 (1e-9); algorithms/common/README.md
 //   psi1024   1024² float table of Psi over gamma = x/(1+x), bilinear, alpha = 1 - exp(-x)
-//             (within 1.2e-16 of -expm1, tested): 1.15e-5
+//             (exp inline, fast_exp.h; within 1.2e-16 of -expm1, tested): 1.15e-5
 //   psi512    512² table: 4.7e-5
 //   average   average colour and tau per piece: 0.48 (thick pieces; error -> 0 as D·tau -> 0)
 //   midpoint  one transfer-function sample at the segment's mid scalar, no split at control
@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "fast_exp.h"
 #include "transfer_function.h"
 
 namespace umvr {
@@ -90,8 +91,8 @@ class Integrator {
   const TransferFunction& transferFunction() const { return tf_; }
   bool earlyTermination() const { return earlyTermination_; }
   // A ray may stop once its alpha reaches this (never when early termination is off).
-  double terminationAlpha() const { return earlyTermination_ ? 0.999 : 2.0; }
-  bool done(const Rgba& px) const { return px.a >= terminationAlpha(); }
+  double terminationAlpha() const { return terminationAlpha_; }
+  bool done(const Rgba& px) const { return px.a >= terminationAlpha_; }
   std::size_t tableBytes() const { return table_.size() * sizeof(float); }
 
   // Integrate the segment of length `length` whose scalar goes linearly from sFront to
@@ -126,9 +127,9 @@ class Integrator {
   template <class Count>
   int locateFrom(int k, double s, Count& count) const {
     if (!(s == s)) return -1;  // NaN: as locate
-    const int n = int(breaks_.size());
-    while (k + 1 < n && breaks_[std::size_t(k + 1)] <= s) ++k, count();
-    while (k >= 0 && breaks_[std::size_t(k)] > s) --k, count();
+    const double* b = breakPoints();  // NaN at -1 and n: each loop stops there with no bound test
+    while (b[k + 1] <= s) ++k, count();
+    while (b[k] > s) --k, count();
     return k;
   }
   // The interval of s: a scan of up to 8 points, else a binary search (std::upper_bound's,
@@ -136,13 +137,14 @@ class Integrator {
   template <class Count>
   int locate(double s, Count& count) const {
     std::size_t k = 0;
-    const std::size_t n = breaks_.size();
+    const std::size_t n = breaks_.size() - 2;
+    const double* b = breakPoints();
     if (n <= 8) {
-      while (k < n && breaks_[k] <= s) ++k, count();
+      while (k < n && b[k] <= s) ++k, count();
     } else {
       for (std::size_t len = n; len > 0; count()) {
         const std::size_t half = len / 2;
-        if (s < breaks_[k + half]) {
+        if (s < b[k + half]) {
           len = half;
         } else {
           k += half + 1;
@@ -162,7 +164,7 @@ class Integrator {
     const TfPoint& p = tf_.points()[std::size_t(k)];
     return {p.r, p.g, p.b, p.tau};
   }
-  double psiTable(double a, double b) const;
+  [[gnu::always_inline]] double psiTable(double a, double b) const;
   // Forced inline, with `piece`: left to itself GCC kept one of them out of line, a call,
   // register saves and a result through memory on every piece.
   [[gnu::always_inline]] void compositePiece(double length, const TfSample& f, const TfSample& b, Rgba& px) const {
@@ -177,7 +179,11 @@ class Integrator {
   IntegratorKind kind_;
   TransferFunction tf_;
   bool earlyTermination_;
-  std::vector<double> breaks_;        // control-point scalars
+  double terminationAlpha_;  // tested after every cell step: one load and compare
+  // The control points' scalars, between two NaNs: breakPoints()[k] is point k's, k = -1 and n
+  // are the NaNs (every comparison with them is false).
+  std::vector<double> breaks_;
+  const double* breakPoints() const { return breaks_.data() + 1; }
   std::vector<Interval> intervals_;   // n + 1 intervals, index k + 1
   int tableSize_ = 0;
   std::vector<float> table_;  // Psi over (gamma_a, gamma_b), row-major in gamma_b
@@ -186,7 +192,7 @@ class Integrator {
 // Bilinear lookup at gamma = x / (1 + x) for both arguments, with one division:
 // a / (1 + a) = a (1 + b) / ((1 + a)(1 + b)). Arguments are clamped to 1e150 so that the
 // product cannot overflow; gamma is 1 in double from 2^53 on anyway.
-inline double Integrator::psiTable(double a, double b) const {
+[[gnu::always_inline]] inline double Integrator::psiTable(double a, double b) const {
   const int n = tableSize_;
   a = std::min(a, 1e150), b = std::min(b, 1e150);
   const double a1 = 1.0 + a, b1 = 1.0 + b, scale = (n - 1) / (a1 * b1);
@@ -199,13 +205,20 @@ inline double Integrator::psiTable(double a, double b) const {
 }
 
 [[gnu::always_inline]] inline PieceResult Integrator::piece(double D, const TfSample& f, const TfSample& b) const {
-  if (kind_ == IntegratorKind::Average || kind_ == IntegratorKind::Midpoint) {
-    const double alpha = -std::expm1(-D * 0.5 * (f.tau + b.tau));
-    return {0.5 * (f.r + b.r) * alpha, 0.5 * (f.g + b.g) * alpha, 0.5 * (f.b + b.b) * alpha, alpha};
-  }
   const double ta = f.tau * D, tb = b.tau * D;
   double alpha, wf, wb;
-  if (kind_ == IntegratorKind::Exact) {
+  // The table integrators first, tested on the table's size (which the lookup loads anyway):
+  // they are the tables' and the benchmarks' integrators, and this is one compare a piece.
+  if (tableSize_ != 0) {
+    // The tables' error (>= 1.15e-5) dwarfs that of 1 - exp(x) against -expm1(x), which is
+    // at most 1.2e-16 absolute (measured in integrator_test.cpp): exp is the cheaper function,
+    // and inline (fast_exp.h, within 1 ULP of std::exp) it is no call.
+    const double zeta = expNonPositive(-0.5 * (ta + tb));
+    const double ps = psiTable(ta, tb);
+    alpha = 1.0 - zeta;
+    wf = 1.0 - ps;
+    wb = ps - zeta;
+  } else if (kind_ == IntegratorKind::Exact) {
     // Thin pieces (nearly all of them): alpha = 1 - zeta is the sum of the two weights, both
     // positive, so it keeps their relative accuracy without an expm1 call.
     WeightPair w;
@@ -217,14 +230,9 @@ inline double Integrator::psiTable(double a, double b) const {
       w = closedFormWeights(ta, tb, 1.0 - alpha);
     }
     wf = w[0], wb = w[1];
-  } else {
-    // The tables' error (>= 1.15e-5) dwarfs that of 1 - exp(x) against -expm1(x), which is
-    // at most 1.2e-16 absolute (measured in integrator_test.cpp): exp is the cheaper call.
-    const double zeta = std::exp(-0.5 * (ta + tb));
-    const double ps = psiTable(ta, tb);
-    alpha = 1.0 - zeta;
-    wf = 1.0 - ps;
-    wb = ps - zeta;
+  } else {  // Average, Midpoint
+    alpha = -std::expm1(-D * 0.5 * (f.tau + b.tau));
+    return {0.5 * (f.r + b.r) * alpha, 0.5 * (f.g + b.g) * alpha, 0.5 * (f.b + b.b) * alpha, alpha};
   }
   return {f.r * wf + b.r * wb, f.g * wf + b.g * wb, f.b * wf + b.b * wb, alpha};
 }
@@ -263,7 +271,7 @@ inline int Integrator::segment(double D, double sf, double sb, Rgba& px, Segment
   int pieces = 0;
   for (int k = rising ? kf + 1 : kf; rising ? k <= kb : k > kb; k += step) {
     count();
-    const double sk = breaks_[std::size_t(k)];
+    const double sk = breakPoints()[k];
     if (!(lo < sk && sk < hi)) continue;
     const double t1 = (sk - sf) * inv;
     const TfSample b = controlPoint(k);

@@ -55,6 +55,12 @@ int orient2dExact(P2 a, P2 b, P2 c) {
   return 0;
 }
 
+int edgeSideUnfiltered(P2 a, P2 b, P2 p, bool& degenerate) {
+  if (const int s = twoCoincide(a, b, p) ? 0 : orient2dExact(a, b, p)) return s;  // orient2dSign past its filter
+  degenerate = true;
+  return perturbedSide(a, b);
+}
+
 int perturbedSide(P2 a, P2 b) {
   // (b - a) × (ε, εη) = ε((bu - au) η - (bv - av)): the sign of -(bv - av), else of (bu - au).
   if (b.v != a.v) return b.v > a.v ? -1 : 1;

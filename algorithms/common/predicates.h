@@ -39,10 +39,12 @@ int orient2dExact(P2 a, P2 b, P2 c);
 // vertices, e.g. a grid line along the view: common in PLOT3D meshes seen along an axis, and
 // the filter cannot decide it because both products are 0), then exact arithmetic. Inline:
 // this is the one fast path every algorithm's predicates go through.
+inline bool twoCoincide(P2 a, P2 b, P2 c) {
+  return (a.u == b.u && a.v == b.v) || (b.u == c.u && b.v == c.v) || (a.u == c.u && a.v == c.v);
+}
 inline int orient2dSign(P2 a, P2 b, P2 c) {
   if (const int s = orient2dFilter(a, b, c)) return s;
-  if ((a.u == b.u && a.v == b.v) || (b.u == c.u && b.v == c.v) || (a.u == c.u && a.v == c.v)) return 0;
-  return orient2dExact(a, b, c);
+  return twoCoincide(a, b, c) ? 0 : orient2dExact(a, b, c);
 }
 
 // The symbolic perturbation of edgeSide below, for an edge a != b whose exact determinant
@@ -52,11 +54,12 @@ int perturbedSide(P2 a, P2 b);
 // Side of the perturbed point p relative to the directed edge a → b, never 0 unless a == b:
 // +1 when p + ε(1,η) is to the left ((b - a) × (p - a) > 0). `degenerate` is set when the
 // unperturbed determinant was exactly 0 (the ray passes through the edge's line).
-inline int edgeSide(P2 a, P2 b, P2 p, bool& degenerate) {
-  const int s = orient2dSign(a, b, p);
-  if (s != 0) return s;
-  degenerate = true;
-  return perturbedSide(a, b);
+// Inline up to the filter, which decides nearly every call; the rest is one call, so that the
+// ray casters' walks do not save their registers around the common case.
+int edgeSideUnfiltered(P2 a, P2 b, P2 p, bool& degenerate);
+[[gnu::always_inline]] inline int edgeSide(P2 a, P2 b, P2 p, bool& degenerate) {
+  if (const int s = orient2dFilter(a, b, p)) return s;
+  return edgeSideUnfiltered(a, b, p, degenerate);
 }
 
 // Same as edgeSide, but computed on the edge in a canonical direction (from the lower to
