@@ -9,9 +9,9 @@
 // terms < r^6 / 720 = 5.4e-19), 2^(j / 128) for j = k mod 128 read from a table of 128 values
 // with their rounding tails, and 2^floor(k / 128) put into the exponent bits.
 //
-// Accuracy: measured in fast_exp_test.cpp against std::exp (glibc, within 0.502 ULP of the
-// true value) over 10^7 arguments: at most 1 ULP apart, and against long double exp at most
-// 0.52 ULP. Below -708 (exp(x) < 3.3e-308, about the smallest normal double) it returns 0;
+// Accuracy: measured in fast_exp_test.cpp over 2,000,000 arguments in [-708, 0]: at most 1
+// ULP from std::exp (0.066 % of them differ from it at all) and 0.511 ULP from long double
+// exp (bound tested 0.52). Below -708 (exp(x) < 3.3e-308, about the smallest normal double) it returns 0;
 // NaN gives NaN. Not for x > 0 (the exponent bits would overflow from x > 709).
 #pragma once
 #include <bit>

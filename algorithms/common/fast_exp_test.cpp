@@ -46,7 +46,7 @@ TEST(FastExp, WithinOneUlpOfLibmAndHalfAnUlpOfLongDouble) {
 
 // The reduction's edges: k = 0 (|x| < ln 2 / 256), each table entry j at its own k, and the
 // binade steps where k / 128 is an integer.
-TEST(FastExp, ExactAtTableEntriesAndBinadeSteps) {
+TEST(FastExp, WithinOneUlpAtTableEntriesAndBinadeSteps) {
   EXPECT_EQ(expNonPositive(0.0), 1.0);
   EXPECT_EQ(expNonPositive(-0.0), 1.0);
   EXPECT_EQ(expNonPositive(-1e-300), 1.0);

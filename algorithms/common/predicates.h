@@ -39,6 +39,7 @@ int orient2dExact(P2 a, P2 b, P2 c);
 // vertices, e.g. a grid line along the view: common in PLOT3D meshes seen along an axis, and
 // the filter cannot decide it because both products are 0), then exact arithmetic. Inline:
 // this is the one fast path every algorithm's predicates go through.
+// Two of the points are the same: the exact determinant is 0 (the filter cannot tell).
 inline bool twoCoincide(P2 a, P2 b, P2 c) {
   return (a.u == b.u && a.v == b.v) || (b.u == c.u && b.v == c.v) || (a.u == c.u && a.v == c.v);
 }
