@@ -1,6 +1,6 @@
 // Renumbering the mesh along a Hilbert curve (mesh_order.h) is a relabelling: every algorithm
 // must draw the same picture from it. Ids only decide ties (perturbed predicates, the
-// ascending-id vertex order of face parameters, Bunyk's canonical edges), so on a scene
+// ascending-id vertex order of face parameters), so on a scene
 // without exact ties the images agree to the last bits of the float image.
 #include <gtest/gtest.h>
 

@@ -26,10 +26,10 @@
 // Deviations from the paper (README.md has the measurements): triangular faces only (a hex
 // quad is split as ARCHITECTURE.md says, so a hex has 12 faces); the shared Integrator instead of
 // the paper's; per-pixel lists are contiguous arrays filled in two passes (count, fill)
-// rather than linked lists; edge functions are evaluated from the lower to the higher vertex
-// id so that faces sharing an edge agree; the default exit rule (exit=progress) takes a
-// candidate at the current depth (a zero-length step through a grazed edge or vertex) only
-// when none lies beyond it, exit=nearest is the paper's rule as written; ties and zero edge
+// rather than linked lists; edge functions are evaluated on the vertices relative to the pixel
+// centre, exactly antisymmetric, so that faces sharing an edge agree; the default exit rule
+// (exit=progress) takes a candidate at the current depth (a zero-length step through a grazed
+// edge or vertex) only when none lies beyond it, exit=nearest is the paper's rule as written; ties and zero edge
 // functions are counted as degenerate events, never resolved; a walk that finds no exit,
 // exceeds 2·cells + 64 steps or stalls for 64 steps ends its ray and counts as unresolved.
 #include "bunyk.h"
@@ -111,7 +111,7 @@ void BunykRenderer<Real>::buildEntries(int width, int height, FrameStats& stats)
       const BunykFace& face = faces[f];
       if (!face.boundary()) continue;
       const ViewPoint<Real> a = vv[face.v[0]], b = vv[face.v[1]], c = vv[face.v[2]];
-      const Real det = bunykEdge(a, b, c.u, c.v);
+      const Real det = bunykEdge(bunykRelative(a, c.u, c.v), bunykRelative(b, c.u, c.v));
       // The ascending order is outward for cell[0]: outward clockwise in (u, v) faces the viewer.
       const bool front = face.cell[0] != kNoCell ? det < 0 : det > 0;
       if (det == 0 && pass == 0) ++degenerate;  // edge-on boundary face
@@ -125,8 +125,9 @@ void BunykRenderer<Real>::buildEntries(int width, int height, FrameStats& stats)
         const Real pv = Real(j + 0.5);
         for (int i = r.i0; i <= r.i1; ++i) {
           const Real pu = Real(i + 0.5);
-          // Canonical edges (ids ascend), as in the walk.
-          const Real e0 = bunykEdge(a, b, pu, pv), e1 = bunykEdge(b, c, pu, pv), e2 = -bunykEdge(a, c, pu, pv);
+          // The walk's edge functions (on the vertices relative to the pixel centre).
+          const BunykRel<Real> ra = bunykRelative(a, pu, pv), rb = bunykRelative(b, pu, pv), rc = bunykRelative(c, pu, pv);
+          const Real e0 = bunykEdge(ra, rb), e1 = bunykEdge(rb, rc), e2 = bunykEdge(rc, ra);
           if (!bunykInside(e0, e1, e2)) continue;
           const std::size_t pixel = std::size_t(j) * std::size_t(width) + std::size_t(i);
           if (pass == 0) {

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -15,6 +16,7 @@
 
 #include "../common/cell_topology.h"
 #include "../common/error.h"
+#include "../common/predicates.h"
 #include "../common/registry.h"
 #include "../common/synthetic.h"
 #include "../reference/compare.h"
@@ -24,6 +26,37 @@
 
 namespace umvr {
 namespace {
+
+// Faces sharing an edge must see one value for it whichever way they walk it (else a pixel
+// centre on the edge is inside one and outside the other by rounding): the edge function on
+// vertices relative to the pixel centre is exactly antisymmetric. Where it is clear of its
+// rounding error it also has the exact orientation's sign.
+TEST(Bunyk, EdgeFunctionIsAntisymmetricAndHasTheOrientationsSign) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> coord(0.0f, 512.0f);
+  std::uniform_int_distribution<int> lattice(0, 511);
+  int signed_ = 0;
+  for (int n = 0; n < 200000; ++n) {
+    // Every fourth point on pixel centres and every fourth on the lattice, where ties live.
+    auto point = [&](int kind) {
+      if (kind == 0) return ViewPoint<float>{float(lattice(rng)) + 0.5f, float(lattice(rng)) + 0.5f, 0.0f};
+      if (kind == 1) return ViewPoint<float>{float(lattice(rng)), float(lattice(rng)), 0.0f};
+      return ViewPoint<float>{coord(rng), coord(rng), 0.0f};
+    };
+    const ViewPoint<float> a = point(n % 4), b = point((n / 4) % 4);
+    const float pu = float(lattice(rng)) + 0.5f, pv = float(lattice(rng)) + 0.5f;
+    const BunykRel<float> ra = bunykRelative(a, pu, pv), rb = bunykRelative(b, pu, pv);
+    const float ab = bunykEdge(ra, rb), ba = bunykEdge(rb, ra);
+    ASSERT_EQ(ab, -ba) << a.u << " " << a.v << " " << b.u << " " << b.v << " at " << pu << " " << pv;
+    const float bound = 4 * std::numeric_limits<float>::epsilon() * (std::abs(ra.u * rb.v) + std::abs(ra.v * rb.u));
+    if (std::abs(ab) > bound) {
+      const int exact = orient2dExact({a.u, a.v}, {b.u, b.v}, {pu, pv});
+      ASSERT_EQ(ab > 0 ? 1 : -1, exact) << a.u << " " << a.v << " " << b.u << " " << b.v << " at " << pu << " " << pv;
+      ++signed_;
+    }
+  }
+  EXPECT_GT(signed_, 100000);  // the sign check ran on most samples
+}
 
 // The exit test reads each tet face as two edges and one negated without forming the
 // negation: it must answer exactly as the closed test on the negated value, for signed

@@ -16,19 +16,25 @@
 
 namespace umvr {
 
-// (b - a) × (p - a) in the frame's precision.
+// A vertex relative to the pixel centre, (a - p), in the frame's precision.
 template <class Real>
-inline Real bunykEdge(const ViewPoint<Real>& a, const ViewPoint<Real>& b, Real pu, Real pv) {
-  return (b.u - a.u) * (pv - a.v) - (b.v - a.v) * (pu - a.u);
+struct BunykRel {
+  Real u, v;
+};
+template <class Real>
+inline BunykRel<Real> bunykRelative(const ViewPoint<Real>& a, Real pu, Real pv) {
+  return {a.u - pu, a.v - pv};
 }
 
-// The same edge function, evaluated from the lower to the higher vertex id and negated as
-// needed, so that every face sharing an edge sees exactly the same value (a pixel centre on
-// an edge is then on it for all of them, not inside one and outside the other by rounding).
+// The edge function of the edge a -> b at the pixel centre p, (a - p) × (b - p), which equals
+// (b - a) × (p - a) in exact arithmetic. Written on the vertices relative to p it is exactly
+// antisymmetric in rounded arithmetic too (bunykEdge(b, a) == -bunykEdge(a, b): the products
+// are the same two, subtracted the other way), so every face sharing an edge sees the same
+// value up to sign whichever way it walks the edge: a pixel centre on an edge is on it for
+// all of them, not inside one and outside the other by rounding, with no ordering of the ids.
 template <class Real>
-inline Real bunykEdgeCanonical(std::uint32_t ia, const ViewPoint<Real>& a, std::uint32_t ib, const ViewPoint<Real>& b,
-                               Real pu, Real pv) {
-  return ia < ib ? bunykEdge(a, b, pu, pv) : -bunykEdge(b, a, pu, pv);
+inline Real bunykEdge(BunykRel<Real> a, BunykRel<Real> b) {
+  return a.u * b.v - a.v * b.u;
 }
 
 // Closed inside test: on an edge or a vertex counts as inside (no tie-breaking rule).
@@ -157,13 +163,13 @@ class BunykWalker {
   // 1 {e03, -e23, -e02}, 2 {e01, e13, -e03}, 3 {e02, -e12, -e01}). The closed test is the
   // same under negating all three edges, so each face reads as two edges and one negated
   // (bunykInsideFlipped), with no negated copies.
-  std::uint32_t tetExit(std::uint32_t cell, std::uint32_t entryFace, Real pu, Real pv, Real depth, Real& exitDepth,
+  [[gnu::always_inline]] std::uint32_t tetExit(std::uint32_t cell, std::uint32_t entryFace, Real pu, Real pv, Real depth, Real& exitDepth,
                         FrameStats& stats) const {
     const std::uint32_t* cv = mesh_.cell(cell);
-    const ViewPoint<Real> a = view_[cv[0]], b = view_[cv[1]], c = view_[cv[2]], d = view_[cv[3]];
-    const Real e01 = bunykEdgeCanonical(cv[0], a, cv[1], b, pu, pv), e02 = bunykEdgeCanonical(cv[0], a, cv[2], c, pu, pv);
-    const Real e03 = bunykEdgeCanonical(cv[0], a, cv[3], d, pu, pv), e12 = bunykEdgeCanonical(cv[1], b, cv[2], c, pu, pv);
-    const Real e13 = bunykEdgeCanonical(cv[1], b, cv[3], d, pu, pv), e23 = bunykEdgeCanonical(cv[2], c, cv[3], d, pu, pv);
+    const BunykRel<Real> a = bunykRelative(view_[cv[0]], pu, pv), b = bunykRelative(view_[cv[1]], pu, pv);
+    const BunykRel<Real> c = bunykRelative(view_[cv[2]], pu, pv), d = bunykRelative(view_[cv[3]], pu, pv);
+    const Real e01 = bunykEdge(a, b), e02 = bunykEdge(a, c), e03 = bunykEdge(a, d);
+    const Real e12 = bunykEdge(b, c), e13 = bunykEdge(b, d), e23 = bunykEdge(c, d);
     const std::uint32_t* cf = cellFaces_ + std::size_t(cell) * 4;
     ExitChoice choice;
     bool onEdge = false;
@@ -190,9 +196,9 @@ class BunykWalker {
       const std::uint32_t f = cf[k];
       if (f == entryFace) continue;
       const BunykFace& face = faces_[f];
-      // The face's ids ascend, so (v0, v1), (v1, v2) and (v0, v2) are the canonical edges.
-      const ViewPoint<Real> a = view_[face.v[0]], b = view_[face.v[1]], c = view_[face.v[2]];
-      const Real e0 = bunykEdge(a, b, pu, pv), e1 = bunykEdge(b, c, pu, pv), e2 = -bunykEdge(a, c, pu, pv);
+      const BunykRel<Real> a = bunykRelative(view_[face.v[0]], pu, pv), b = bunykRelative(view_[face.v[1]], pu, pv),
+                           c = bunykRelative(view_[face.v[2]], pu, pv);
+      const Real e0 = bunykEdge(a, b), e1 = bunykEdge(b, c), e2 = bunykEdge(c, a);
       if (!bunykInside(e0, e1, e2)) continue;
       onEdge |= e0 == 0 || e1 == 0 || e2 == 0;
       consider(f, pu, pv, depth, choice);

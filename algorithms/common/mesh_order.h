@@ -3,7 +3,7 @@
 // ray, and the vertices they share, tend to lie close in memory. Every derived structure
 // (faces, neighbours, use sets, boundary) is built by each algorithm from the renumbered mesh.
 // Off by default (`--mesh-order input`): ids decide tie orders (perturbed predicates, the
-// ascending-id vertex order of face parameters, Bunyk's canonical edges), so images may differ
+// ascending-id vertex order of face parameters), so images may differ
 // in the last bits; ARCHITECTURE.md and algorithms/common/README.md have the measurements.
 #pragma once
 #include <cstdint>

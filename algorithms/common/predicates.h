@@ -34,15 +34,16 @@ inline int orient2dFilter(P2 a, P2 b, P2 c) {
 // Sign of (b - a) × (c - a) by exact expansion arithmetic (the filter's fallback).
 int orient2dExact(P2 a, P2 b, P2 c);
 
+// Two of the points are the same: the exact determinant is 0 (the filter cannot tell).
+inline bool twoCoincide(P2 a, P2 b, P2 c) {
+  return (a.u == b.u && a.v == b.v) || (b.u == c.u && b.v == c.v) || (a.u == c.u && a.v == c.v);
+}
+
 // Sign of the exact determinant (b - a) × (c - a): +1, 0 or -1. The certified filter above,
 // then an exact 0 when two of the points coincide (a face whose projection has two coincident
 // vertices, e.g. a grid line along the view: common in PLOT3D meshes seen along an axis, and
 // the filter cannot decide it because both products are 0), then exact arithmetic. Inline:
 // this is the one fast path every algorithm's predicates go through.
-// Two of the points are the same: the exact determinant is 0 (the filter cannot tell).
-inline bool twoCoincide(P2 a, P2 b, P2 c) {
-  return (a.u == b.u && a.v == b.v) || (b.u == c.u && b.v == c.v) || (a.u == c.u && a.v == c.v);
-}
 inline int orient2dSign(P2 a, P2 b, P2 c) {
   if (const int s = orient2dFilter(a, b, c)) return s;
   return twoCoincide(a, b, c) ? 0 : orient2dExact(a, b, c);
