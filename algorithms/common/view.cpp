@@ -61,15 +61,14 @@ View fitView(const Mesh& mesh, Vec3 dir, Vec3 up, int imageWidth, int imageHeigh
   return v;
 }
 
-bool pixelRange(double uLo, double uHi, double vLo, double vHi, int W, int H, PixelRange& out) {
-  // Pixel i's centre is i + 0.5; keep a one-pixel guard so the exact predicate decides edges.
-  const double i0 = std::floor(uLo - 0.5), i1 = std::ceil(uHi - 0.5);
-  const double j0 = std::floor(vLo - 0.5), j1 = std::ceil(vHi - 0.5);
-  if (!(i1 >= 0 && j1 >= 0 && i0 <= W - 1 && j0 <= H - 1)) return false;
-  out.i0 = int(std::max(i0, 0.0));
-  out.i1 = int(std::min(i1, double(W - 1)));
-  out.j0 = int(std::max(j0, 0.0));
-  out.j1 = int(std::min(j1, double(H - 1)));
+bool pixelRange(double uLo, double uHi, double vLo, double vHi, int imageWidth, int imageHeight, PixelRange& out) {
+  const double u0 = uLo - 0.5, u1 = uHi - 0.5, v0 = vLo - 0.5, v1 = vHi - 0.5;
+  // floor(u0) <= W - 1 iff u0 < W; ceil(u1) >= 0 iff u1 > -1 (false for NaN).
+  if (!(u1 > -1 && v1 > -1 && u0 < imageWidth && v0 < imageHeight)) return false;
+  out.i0 = clampedFloor(u0, 0, imageWidth - 1);
+  out.i1 = clampedCeil(u1, 0, imageWidth - 1);
+  out.j0 = clampedFloor(v0, 0, imageHeight - 1);
+  out.j1 = clampedCeil(v1, 0, imageHeight - 1);
   return out.i0 <= out.i1 && out.j0 <= out.j1;
 }
 

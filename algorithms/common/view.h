@@ -60,11 +60,31 @@ class Camera {
   double scale_;  // pixels per world unit
 };
 
+// floor(x) and ceil(x) clamped to [lo, hi] (NaN gives lo), in integer arithmetic: the portable
+// x86-64 build has no rounding instruction, so std::floor is a libm call of about 50
+// instructions, and these run for every projected face of every frame.
+inline int clampedFloor(double x, int lo, int hi) {
+  if (!(x > lo)) return lo;  // floor(x) <= lo
+  if (x >= hi) return hi;    // floor(x) >= hi
+  const int n = int(x);      // lo < x < hi: in range
+  return double(n) > x ? n - 1 : n;
+}
+inline int clampedCeil(double x, int lo, int hi) {
+  if (!(x > lo)) return lo;  // ceil(x) <= lo
+  if (x > hi - 1) return hi;  // ceil(x) >= hi
+  const int n = int(x);
+  return double(n) < x ? n + 1 : n;
+}
+
 // Pixels whose centres may lie in a projected triangle or box [uLo, uHi] × [vLo, vHi]:
-// columns i with i + 0.5 in [uLo, uHi], clamped to the image. Returns false when empty.
+// columns i from floor(uLo - 0.5) to ceil(uHi - 0.5) (one guard pixel each side of the
+// centres inside, so that the exact predicate decides the edges), rows likewise, clamped to
+// the image. Returns false when empty (a NaN bound included).
 struct PixelRange {
   int i0, i1, j0, j1;  // inclusive
 };
+// Out of line: inline, it moved GCC's inlining of the walks' orientation filter (ME-Ray +6
+// instructions a step); it runs once per projected face.
 bool pixelRange(double uLo, double uHi, double vLo, double vHi, int imageWidth, int imageHeight,
                 PixelRange& out);
 

@@ -103,8 +103,7 @@ void ZSweepRenderer::findStarRows(int height) {
     const double vLo = std::min({vv[f.v[0]].v, vv[f.v[1]].v, vv[f.v[2]].v});
     const double vHi = std::max({vv[f.v[0]].v, vv[f.v[1]].v, vv[f.v[2]].v});
     // As pixelRange (its guard included), clamped to one row outside the image.
-    const auto j0 = std::int32_t(std::clamp(std::floor(vLo - 0.5), -1.0, double(height)));
-    const auto j1 = std::int32_t(std::clamp(std::ceil(vHi - 0.5), -1.0, double(height)));
+    const std::int32_t j0 = clampedFloor(vLo - 0.5, -1, height), j1 = clampedCeil(vHi - 0.5, -1, height);
     for (const std::uint32_t v : f.v) rows[v].j0 = std::min(rows[v].j0, j0), rows[v].j1 = std::max(rows[v].j1, j1);
   }
 }
