@@ -3,6 +3,7 @@
 #   make peer-table                the peer table (results/peers.md) for Blunt, SPX, Post at 512^2-2048^2
 #   make peer-table PEER_SIZES=512 one size only
 #   make peer-table-only           results/peers.md again from results/peers.json, measuring nothing
+#   make peers-authors VFRAY_SRC=DIR ZSWEEP_SRC=DIR   the authors' own VF-Ray and ZSweep timed beside ours (peers/authors/README.md)
 # A rerun takes the rows already in results/peers.json (PEER_FORCE=1 measures them again).
 # Variables: PEER_DATASETS="blunt spx post", PEER_ALGORITHMS="vfray bunyk zsweep" (ours, measured
 # in the same run), PEER_REPEAT=1 (frames after the first; VTK's ZSweep takes minutes for one),
@@ -24,3 +25,11 @@ peer-table: build accuracy-data
 
 peer-table-only:
 	$(PY) harness/tables/peer_table.py --table-only
+
+# The authors' own codes (peers/authors/README.md): VF-Ray (idvr/vfray) and ZSweep
+# (ctsilva/demo-zsweep), from checkouts given as VFRAY_SRC and ZSWEEP_SRC, patched and built in
+# build-peers-authors/, timed side by side with ours (results in build-peers-authors/out/).
+.PHONY: peers-authors
+peers-authors: build datasets
+	@test -n "$(VFRAY_SRC)" -a -n "$(ZSWEEP_SRC)" || { echo "peers-authors: set VFRAY_SRC and ZSWEEP_SRC to checkouts of github.com/idvr/vfray and github.com/ctsilva/demo-zsweep"; exit 2; }
+	VFRAY_SRC=$(abspath $(VFRAY_SRC)) ZSWEEP_SRC=$(abspath $(ZSWEEP_SRC)) UMVR=$(abspath $(UMVR)) peers/authors/measure.sh
