@@ -162,9 +162,10 @@ class BunykWalker {
   // four faces (face k is opposite local vertex k, kTetFaces order: 0 {e12, e23, -e13},
   // 1 {e03, -e23, -e02}, 2 {e01, e13, -e03}, 3 {e02, -e12, -e01}). The closed test is the
   // same under negating all three edges, so each face reads as two edges and one negated
-  // (bunykInsideFlipped), with no negated copies.
-  [[gnu::always_inline]] std::uint32_t tetExit(std::uint32_t cell, std::uint32_t entryFace, Real pu, Real pv, Real depth, Real& exitDepth,
-                        FrameStats& stats) const {
+  // (bunykInsideFlipped), with no negated copies. Forced inline into trace: GCC kept it a
+  // call, with the exit choice through memory (22 instructions a step, stop 12).
+  [[gnu::always_inline]] std::uint32_t tetExit(std::uint32_t cell, std::uint32_t entryFace, Real pu, Real pv,
+                                               Real depth, Real& exitDepth, FrameStats& stats) const {
     const std::uint32_t* cv = mesh_.cell(cell);
     const BunykRel<Real> a = bunykRelative(view_[cv[0]], pu, pv), b = bunykRelative(view_[cv[1]], pu, pv);
     const BunykRel<Real> c = bunykRelative(view_[cv[2]], pu, pv), d = bunykRelative(view_[cv[3]], pu, pv);

@@ -26,12 +26,6 @@ inline constexpr double kUnitRoundoff = 1.1102230246251565e-16;  // 2^-53
 // row), or a slope that overflowed (every row takes the exact test).
 inline constexpr std::uint8_t kCrossing = 0, kHorizontal = 1, kUnsafe = 2;
 
-// floor(x) for |x| < 2^31, exactly (no libm call in the portable build).
-inline int floorInt(double x) {
-  const int n = int(x);
-  return double(n) > x ? n - 1 : n;
-}
-
 // Insertion sort of at most four runs by their first pixel.
 template <class Span>
 inline void sortByStart(Span* s, int n) {

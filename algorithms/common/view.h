@@ -60,20 +60,27 @@ class Camera {
   double scale_;  // pixels per world unit
 };
 
-// floor(x) and ceil(x) clamped to [lo, hi] (NaN gives lo), in integer arithmetic: the portable
-// x86-64 build has no rounding instruction, so std::floor is a libm call of about 50
-// instructions, and these run for every projected face of every frame.
+// floor(x) and ceil(x) for |x| < 2^31, in integer arithmetic: the portable x86-64 build has no
+// rounding instruction, so std::floor is a libm call of about 50 instructions, and these run
+// for every projected face (and every row of it) of every frame.
+inline int floorInt(double x) {
+  const int n = int(x);
+  return double(n) > x ? n - 1 : n;
+}
+inline int ceilInt(double x) {
+  const int n = int(x);
+  return double(n) < x ? n + 1 : n;
+}
+// The same clamped to [lo, hi], for any x (NaN gives lo).
 inline int clampedFloor(double x, int lo, int hi) {
   if (!(x > lo)) return lo;  // floor(x) <= lo
   if (x >= hi) return hi;    // floor(x) >= hi
-  const int n = int(x);      // lo < x < hi: in range
-  return double(n) > x ? n - 1 : n;
+  return floorInt(x);        // lo < x < hi: in range
 }
 inline int clampedCeil(double x, int lo, int hi) {
-  if (!(x > lo)) return lo;  // ceil(x) <= lo
+  if (!(x > lo)) return lo;   // ceil(x) <= lo
   if (x > hi - 1) return hi;  // ceil(x) >= hi
-  const int n = int(x);
-  return double(n) < x ? n + 1 : n;
+  return ceilInt(x);
 }
 
 // Pixels whose centres may lie in a projected triangle or box [uLo, uHi] × [vLo, vHi]:
