@@ -29,8 +29,8 @@
 // rather than linked lists; edge functions are evaluated on the vertices relative to the pixel
 // centre, exactly antisymmetric, so that faces sharing an edge agree; the default exit rule
 // (exit=progress) takes a candidate at the current depth (a zero-length step through a grazed
-// edge or vertex) only when none lies beyond it, exit=nearest is the paper's rule as written; ties and zero edge
-// functions are counted as degenerate events, never resolved; a walk that finds no exit,
+// edge or vertex) only when none lies beyond it, exit=nearest is the paper's rule as written;
+// ties and zero edge functions are counted as degenerate events, never resolved; a walk that finds no exit,
 // exceeds 2·cells + 64 steps or stalls for 64 steps ends its ray and counts as unresolved.
 #include "bunyk.h"
 
@@ -126,7 +126,8 @@ void BunykRenderer<Real>::buildEntries(int width, int height, FrameStats& stats)
         for (int i = r.i0; i <= r.i1; ++i) {
           const Real pu = Real(i + 0.5);
           // The walk's edge functions (on the vertices relative to the pixel centre).
-          const BunykRel<Real> ra = bunykRelative(a, pu, pv), rb = bunykRelative(b, pu, pv), rc = bunykRelative(c, pu, pv);
+          const BunykRel<Real> ra = bunykRelative(a, pu, pv), rb = bunykRelative(b, pu, pv),
+                               rc = bunykRelative(c, pu, pv);
           const Real e0 = bunykEdge(ra, rb), e1 = bunykEdge(rb, rc), e2 = bunykEdge(rc, ra);
           if (!bunykInside(e0, e1, e2)) continue;
           const std::size_t pixel = std::size_t(j) * std::size_t(width) + std::size_t(i);

@@ -35,7 +35,7 @@ TEST(Bunyk, EdgeFunctionIsAntisymmetricAndHasTheOrientationsSign) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> coord(0.0f, 512.0f);
   std::uniform_int_distribution<int> lattice(0, 511);
-  int signed_ = 0;
+  int checkedSigns = 0;
   for (int n = 0; n < 200000; ++n) {
     // Every fourth point on pixel centres and every fourth on the lattice, where ties live.
     auto point = [&](int kind) {
@@ -52,10 +52,10 @@ TEST(Bunyk, EdgeFunctionIsAntisymmetricAndHasTheOrientationsSign) {
     if (std::abs(ab) > bound) {
       const int exact = orient2dExact({a.u, a.v}, {b.u, b.v}, {pu, pv});
       ASSERT_EQ(ab > 0 ? 1 : -1, exact) << a.u << " " << a.v << " " << b.u << " " << b.v << " at " << pu << " " << pv;
-      ++signed_;
+      ++checkedSigns;
     }
   }
-  EXPECT_GT(signed_, 100000);  // the sign check ran on most samples
+  EXPECT_GT(checkedSigns, 100000);  // the sign check ran on most samples
 }
 
 // The exit test reads each tet face as two edges and one negated without forming the
