@@ -41,7 +41,8 @@ const std::vector<AlgorithmEntry>& algorithms() {
       {"emeray", "EME-Ray", "ME-Ray without a face store (Pina et al. 2007)", makeEmeRay, 2},
 #endif
 #if UMVR_HAVE_ZSWEEP
-      // 2: units in blocks of six (stop 8).
+      // 2: units in blocks of six (stop 8); 3 (stop 11, above) also covers stop 12's rounding of
+      // its rows per vertex without libm (the same rows, bit-identical images).
       {"zsweep", "ZSweep", "sweep-plane cell projection (Farias, Mitchell, Silva 2000)", makeZSweep, 3},
 #endif
   };

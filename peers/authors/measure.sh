@@ -35,7 +35,7 @@ setup() {
     src=$([ $d = vfray ] && echo "${VFRAY_SRC:-}" || echo "${ZSWEEP_SRC:-}")
     if [ ! -d "$d" ]; then
       [ -n "$src" ] && [ -d "$src" ] || { echo "measure.sh: set $([ $d = vfray ] && echo VFRAY_SRC || echo ZSWEEP_SRC) to a checkout of the authors' $d" >&2; exit 2; }
-      mkdir -p "$d.tmp"
+      rm -rf "$d.tmp" && mkdir "$d.tmp"  # a failed earlier setup leaves no half-patched copy behind
       (cd "$src" && tar --exclude=.git -cf - .) | tar -x -C "$d.tmp"
       (cd "$d.tmp" && patch -p1 < "$HERE/$d.patch")
       mv "$d.tmp" "$d"
