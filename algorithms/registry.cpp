@@ -31,8 +31,9 @@ const std::vector<AlgorithmEntry>& algorithms() {
       {"vfray", "VF-Ray", "visible-face driven ray casting (Ribeiro et al. 2007)", makeVfRay, 2},
 #endif
 #if UMVR_HAVE_BUNYK
-      // 3: edge functions on vertices relative to the pixel, the exit test inline (stop 12).
-      {"bunyk", "Bunyk", "ray casting with precomputed faces (Bunyk, Kaufman, Silva 1997)", makeBunyk, 3},
+      // 3: edge functions on vertices relative to the pixel, the exit test inline (stop 12);
+      // 4: a face's planes and cells in one record (stop 13).
+      {"bunyk", "Bunyk", "ray casting with precomputed faces (Bunyk, Kaufman, Silva 1997)", makeBunyk, 4},
 #endif
 #if UMVR_HAVE_MERAY
       {"meray", "ME-Ray", "memory-efficient ray casting (Pina et al. 2007)", makeMeRay, 2},

@@ -3,13 +3,14 @@
 //
 // Structures (Blunt Fin: 187,395 tets, 40,960 vertices, 381,548 faces; float / double):
 //   persistent (prepare)
-//     faces              unique triangles: 3 vertex ids + the 2 cells, 20 B/face   40.7 B/tet
+//     faces              unique triangles: 3 vertex ids, 12 B/face                24.4 B/tet
+//     faceRecords        per face: the 2 cells (set here) and the depth and scalar
+//                        planes (refilled every frame), 32 / 56 B/face       65.2 / 114.0 B/tet
 //     cellFaces          each cell's face indices (4 per tet, 12 per hex)         16.0 B/tet
 //     referredByOffsets  per vertex, offset into referredByFaces, 4 B/vertex       0.9 B/tet
 //     referredByFaces    the faces using each vertex, 3 per face, 12 B/face       24.4 B/tet
 //   per frame (render)
 //     viewVertices       every vertex in view space, 12 / 24 B/vertex        2.6 / 5.2 B/tet
-//     faceParams         depth and scalar planes of EVERY face, 24 / 48 B   48.9 / 97.7 B/tet
 //     pixelEntryOffsets  per pixel, offset into pixelEntries                     4 B/pixel
 //     pixelEntries       entries (depth, face) sorted by depth, 8 / 16 B   2.2 / 4.4 B/pixel
 //                        (0.27 entries per pixel on the Blunt Fin at 512²)
@@ -66,10 +67,10 @@ void BunykRenderer<Real>::prepare(const Mesh& mesh, CountingResource& memory) {
   mesh_ = &mesh;
   frame_.reset();
   topology_.reset();
-  topology_ = std::make_unique<BunykTopology>(memory);
+  topology_ = std::make_unique<BunykTopology<Real>>(memory);
   topology_->build(mesh);
   frame_ = std::make_unique<BunykFrame<Real>>(memory);
-  peakViewVertices_ = peakFaceParams_ = peakOffsets_ = peakEntries_ = 0;
+  peakViewVertices_ = peakOffsets_ = peakEntries_ = 0;
   peakTotalBytes_ = std::max(topology_->countPeakBytes, topology_->bytes());
 }
 
@@ -83,10 +84,10 @@ void BunykRenderer<Real>::buildFrame(const View& view, FrameStats& stats) {
 
   // Parameterise every face for this view, as the paper does before casting any ray.
   const auto& faces = topology_->faces;
-  sizeExactly(fr.faceParams, faces.size());
+  auto& records = topology_->records;
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const std::uint32_t* v = faces[f].v;
-    fr.faceParams[f] = makeFaceParams<Real>(fr.viewVertices[v[0]], fr.viewVertices[v[1]], fr.viewVertices[v[2]],
+    records[f].plane = makeFaceParams<Real>(fr.viewVertices[v[0]], fr.viewVertices[v[1]], fr.viewVertices[v[2]],
                                             Real(mesh.scalars[v[0]]), Real(mesh.scalars[v[1]]), Real(mesh.scalars[v[2]]));
   }
   stats.facesCreated += faces.size();
@@ -97,6 +98,7 @@ template <class Real>
 void BunykRenderer<Real>::buildEntries(int width, int height, FrameStats& stats) {
   BunykFrame<Real>& fr = *frame_;
   const auto& faces = topology_->faces;
+  const auto& records = topology_->records;
   const auto& vv = fr.viewVertices;
   auto& offsets = fr.pixelEntryOffsets;
   auto& entries = fr.pixelEntries;
@@ -108,12 +110,13 @@ void BunykRenderer<Real>::buildEntries(int width, int height, FrameStats& stats)
   std::uint64_t visible = 0, degenerate = 0;
   auto forEachEntry = [&](int pass) {
     for (std::size_t f = 0; f < faces.size(); ++f) {
+      const BunykFaceCells& cells = records[f].cells;
+      if (!cells.boundary()) continue;
       const BunykFace& face = faces[f];
-      if (!face.boundary()) continue;
       const ViewPoint<Real> a = vv[face.v[0]], b = vv[face.v[1]], c = vv[face.v[2]];
       const Real det = bunykEdge(bunykRelative(a, c.u, c.v), bunykRelative(b, c.u, c.v));
       // The ascending order is outward for cell[0]: outward clockwise in (u, v) faces the viewer.
-      const bool front = face.cell[0] != kNoCell ? det < 0 : det > 0;
+      const bool front = cells.cell[0] != kNoCell ? det < 0 : det > 0;
       if (det == 0 && pass == 0) ++degenerate;  // edge-on boundary face
       if (!front) continue;
       if (pass == 0) ++visible;
@@ -135,7 +138,7 @@ void BunykRenderer<Real>::buildEntries(int width, int height, FrameStats& stats)
             ++offsets[pixel + 1];
             degenerate += e0 == 0 || e1 == 0 || e2 == 0;
           } else {
-            entries[offsets[pixel]++] = {fr.faceParams[f].depthAt(Camera::pixelCenter(i, j)), std::uint32_t(f)};
+            entries[offsets[pixel]++] = {records[f].plane.depthAt(Camera::pixelCenter(i, j)), std::uint32_t(f)};
           }
         }
       }
@@ -170,7 +173,6 @@ void BunykRenderer<Real>::render(const View& view, const Integrator& integrator,
   buildFrame(view, stats);
   const BunykFrame<Real>& fr = *frame_;
   peakViewVertices_ = std::max(peakViewVertices_, capacityBytes(fr.viewVertices));
-  peakFaceParams_ = std::max(peakFaceParams_, capacityBytes(fr.faceParams));
   peakOffsets_ = std::max(peakOffsets_, capacityBytes(fr.pixelEntryOffsets));
   peakEntries_ = std::max(peakEntries_, capacityBytes(fr.pixelEntries));
   peakTotalBytes_ = std::max(peakTotalBytes_, memory().currentBytes());
@@ -191,17 +193,16 @@ template <class Real>
 MemoryReport BunykRenderer<Real>::memory() const {
   MemoryReport r;
   if (!topology_) return r;
-  const BunykTopology& t = *topology_;
+  const BunykTopology<Real>& t = *topology_;
   auto persistent = [](const char* name, const auto& v) {
     return MemoryEntry{name, Lifetime::Persistent, capacityBytes(v), capacityBytes(v)};
   };
-  r.entries = {persistent("faces", t.faces), persistent("cellFaces", t.cellFaces),
+  r.entries = {persistent("faces", t.faces), persistent("faceRecords", t.records), persistent("cellFaces", t.cellFaces),
                persistent("referredByOffsets", t.referredByOffsets), persistent("referredByFaces", t.referredByFaces),
                {"faceBuildScratch", Lifetime::Persistent, 0, t.scratchPeakBytes}};
   if (frame_) {
     const BunykFrame<Real>& f = *frame_;
     r.entries.push_back({"viewVertices", Lifetime::PerFrame, capacityBytes(f.viewVertices), peakViewVertices_});
-    r.entries.push_back({"faceParams", Lifetime::PerFrame, capacityBytes(f.faceParams), peakFaceParams_});
     r.entries.push_back({"pixelEntryOffsets", Lifetime::PerFrame, capacityBytes(f.pixelEntryOffsets), peakOffsets_});
     r.entries.push_back({"pixelEntries", Lifetime::PerFrame, capacityBytes(f.pixelEntries), peakEntries_});
   }

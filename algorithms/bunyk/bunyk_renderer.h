@@ -23,11 +23,9 @@ template <class Real>
 struct BunykFrame {
   explicit BunykFrame(CountingResource& memory)
       : viewVertices(memory.named("viewVertices")),
-        faceParams(memory.named("faceParams")),
         pixelEntryOffsets(memory.named("pixelEntryOffsets")),
         pixelEntries(memory.named("pixelEntries")) {}
   std::pmr::vector<ViewPoint<Real>> viewVertices;   // every vertex in view space
-  std::pmr::vector<FaceParams<Real>> faceParams;     // every face, for this view
   std::pmr::vector<std::uint32_t> pixelEntryOffsets; // pixels + 1
   std::pmr::vector<BunykEntry<Real>> pixelEntries;   // each pixel's entries, by depth
 };
@@ -48,10 +46,10 @@ class BunykRenderer final : public Renderer {
 
   bool nearestOnly_;
   const Mesh* mesh_ = nullptr;
-  std::unique_ptr<BunykTopology> topology_;
+  std::unique_ptr<BunykTopology<Real>> topology_;
   std::unique_ptr<BunykFrame<Real>> frame_;
   // Peaks seen per per-frame structure and of their sum with the persistent ones.
-  std::uint64_t peakViewVertices_ = 0, peakFaceParams_ = 0, peakOffsets_ = 0, peakEntries_ = 0;
+  std::uint64_t peakViewVertices_ = 0, peakOffsets_ = 0, peakEntries_ = 0;
   std::uint64_t peakTotalBytes_ = 0;
 };
 

@@ -116,9 +116,10 @@ TEST(Bunyk, FaceListMatchesIndependentCount) {
     std::size_t boundary = 0;
     for (const auto& [t, n] : uses) boundary += n == 1;
     CountingResource memory;
-    BunykTopology topo(memory);
+    BunykTopology<float> topo(memory);
     topo.build(mesh);
     ASSERT_EQ(topo.faces.size(), uses.size());
+    ASSERT_EQ(topo.records.size(), uses.size());
     EXPECT_EQ(topo.boundaryFaces, boundary);
     EXPECT_EQ(topo.nonManifoldTriangles, 0u);
     // Each cell's faces are its triangles; each face is in the referredBy list of its vertices.
@@ -126,10 +127,12 @@ TEST(Bunyk, FaceListMatchesIndependentCount) {
     for (std::size_t c = 0; c < mesh.cellCount(); ++c) {
       const int n = cellTriangles(mesh, c, tris);
       for (int t = 0; t < n; ++t) {
-        const BunykFace& f = topo.faces[topo.cellFaces[c * perCell + t]];
+        const std::uint32_t face = topo.cellFaces[c * perCell + t];
+        const BunykFace& f = topo.faces[face];
+        const BunykFaceCells& cells = topo.records[face].cells;
         const Tri s = sortedTri(tris[t]);
         EXPECT_TRUE(f.v[0] == s[0] && f.v[1] == s[1] && f.v[2] == s[2]);
-        EXPECT_TRUE(f.cell[0] == c || f.cell[1] == c);
+        EXPECT_TRUE(cells.cell[0] == c || cells.cell[1] == c);
       }
     }
     std::size_t listed = 0;

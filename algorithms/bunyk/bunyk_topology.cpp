@@ -15,12 +15,10 @@ bool sameOrientation(const Tri& t, const Tri& s) {
   return false;
 }
 
-}  // namespace
-
 // Is cell c's triangle t a face no earlier triangle holds (an earlier cell's, or an earlier
 // one of c itself: a degenerate cell may repeat one)? Decides both the count and the fill, so
 // the two passes agree by construction.
-bool BunykTopology::isNewFace(const Mesh& mesh, const UseSet& cellsAt, std::uint32_t c, const Tri* tris, int t) {
+bool isNewFace(const Mesh& mesh, const UseSet& cellsAt, std::uint32_t c, const Tri* tris, int t) {
   const Tri s = sortedTri(tris[t]);
   for (int u = 0; u < t; ++u)
     if (sortedTri(tris[u]) == s) return false;
@@ -29,7 +27,10 @@ bool BunykTopology::isNewFace(const Mesh& mesh, const UseSet& cellsAt, std::uint
   return true;
 }
 
-void BunykTopology::build(const Mesh& mesh) {
+}  // namespace
+
+template <class Real>
+void BunykTopology<Real>::build(const Mesh& mesh) {
   const std::size_t cells = mesh.cellCount(), vertices = mesh.points.size();
   const int perCell = trianglesPerCell(mesh.cellType);
   Tri tris[12];
@@ -63,6 +64,7 @@ void BunykTopology::build(const Mesh& mesh) {
   faces.clear();
   faces.shrink_to_fit();
   faces.reserve(faceCount);
+  records.assign(faceCount, BunykFaceRecord<Real>{{}, {{kNoCell, kNoCell}}});
   cellFaces.assign(cells * std::size_t(perCell), kNoFace);
   nonManifoldTriangles = 0;
   for (std::size_t c = 0; c < cells; ++c) {
@@ -82,13 +84,12 @@ void BunykTopology::build(const Mesh& mesh) {
       }
       if (found == kNoFace) {
         found = std::uint32_t(faces.size());
-        BunykFace face{{s[0], s[1], s[2]}, {kNoCell, kNoCell}};
-        face.cell[slot] = std::uint32_t(c);
-        faces.push_back(face);
+        faces.push_back({{s[0], s[1], s[2]}});
+        records[found].cells.cell[slot] = std::uint32_t(c);
         for (std::uint32_t v : s) append(v, found);
       } else {
         // A zero-volume cell may meet its neighbour with the same orientation: take the free slot.
-        BunykFace& face = faces[found];
+        BunykFaceCells& face = records[found].cells;
         if (face.cell[slot] == kNoCell)
           face.cell[slot] = std::uint32_t(c);
         else if (face.cell[1 - slot] == kNoCell)
@@ -101,12 +102,16 @@ void BunykTopology::build(const Mesh& mesh) {
   }
 
   boundaryFaces = 0;
-  for (const BunykFace& f : faces) boundaryFaces += f.boundary();
+  for (const BunykFaceRecord<Real>& r : records) boundaryFaces += r.cells.boundary();
 }
 
-std::uint64_t BunykTopology::bytes() const {
-  return capacityBytes(faces) + capacityBytes(cellFaces) + capacityBytes(referredByOffsets) +
+template <class Real>
+std::uint64_t BunykTopology<Real>::bytes() const {
+  return capacityBytes(faces) + capacityBytes(records) + capacityBytes(cellFaces) + capacityBytes(referredByOffsets) +
          capacityBytes(referredByFaces);
 }
+
+template struct BunykTopology<float>;
+template struct BunykTopology<double>;
 
 }  // namespace umvr

@@ -55,13 +55,13 @@ class BunykWalker {
   // A walk that makes no progress in depth for this many steps has lost its way.
   static constexpr int kMaxStalledSteps = 64;
 
-  BunykWalker(const Mesh& mesh, const BunykTopology& topology, const BunykFrame<Real>& frame,
+  BunykWalker(const Mesh& mesh, const BunykTopology<Real>& topology, const BunykFrame<Real>& frame,
               const Integrator& integrator, int width, bool nearestOnly)
       : mesh_(mesh),
         faces_(topology.faces.data()),
         cellFaces_(topology.cellFaces.data()),
         view_(frame.viewVertices.data()),
-        params_(frame.faceParams.data()),
+        records_(topology.records.data()),
         offsets_(frame.pixelEntryOffsets.data()),
         entries_(frame.pixelEntries.data()),
         integrator_(integrator),
@@ -86,9 +86,10 @@ class BunykWalker {
       const BunykEntry<Real> entry = entries_[k];
       if (entry.depth < farDepth) continue;  // an entry the previous walk already passed
       std::uint32_t face = entry.face;
-      std::uint32_t cell = faces_[face].cell[0] != kNoCell ? faces_[face].cell[0] : faces_[face].cell[1];
+      const BunykFaceCells& entryCells = records_[face].cells;
+      std::uint32_t cell = entryCells.cell[0] != kNoCell ? entryCells.cell[0] : entryCells.cell[1];
       Real depth = entry.depth;
-      Real scalar = params_[face].scalarAt(p);
+      Real scalar = records_[face].plane.scalarAt(p);
       for (;;) {
         Real exitDepth;
         const std::uint32_t exit =
@@ -98,12 +99,13 @@ class BunykWalker {
           ++stats.unresolvedPixels;  // the walk cannot continue: end the ray
           return px;
         }
-        const Real exitScalar = params_[exit].scalarAt(p);
+        const BunykFaceRecord<Real>& exitRecord = records_[exit];
+        const Real exitScalar = exitRecord.plane.scalarAt(p);
         integrator_.segment(std::max(0.0, double(exitDepth) - double(depth)), double(scalar), double(exitScalar), px, carry);
         ++stats.segments;
         ++stats.cellSteps;
         if (integrator_.done(px)) return px;
-        const std::uint32_t next = faces_[exit].other(cell);
+        const std::uint32_t next = exitRecord.cells.other(cell);
         if (next == kNoCell) {
           farDepth = exitDepth;
           break;
@@ -128,7 +130,7 @@ class BunykWalker {
     bool tieBeyond = false, tieAt = false;  // another candidate at the chosen depth
   };
   void consider(std::uint32_t f, Real pu, Real pv, Real depth, ExitChoice& c) const {
-    const FaceParams<Real>& fp = params_[f];
+    const FaceParams<Real>& fp = records_[f].plane;
     const Real z = fp.zu * pu + fp.zv * pv + fp.z0;
     const Real tol = Real(8) * std::numeric_limits<Real>::epsilon() *
                      (std::abs(fp.zu * pu) + std::abs(fp.zv * pv) + std::abs(fp.z0) + std::abs(depth));
@@ -211,7 +213,7 @@ class BunykWalker {
   const BunykFace* faces_;
   const std::uint32_t* cellFaces_;
   const ViewPoint<Real>* view_;
-  const FaceParams<Real>* params_;
+  const BunykFaceRecord<Real>* records_;
   const std::uint32_t* offsets_;
   const BunykEntry<Real>* entries_;
   const Integrator& integrator_;
