@@ -28,7 +28,8 @@ const std::vector<AlgorithmEntry>& algorithms() {
   static const std::vector<AlgorithmEntry> table = {
       {"reference", "Reference", "brute force: every candidate cell clipped per ray in long double", makeReference},
 #if UMVR_HAVE_VFRAY
-      {"vfray", "VF-Ray", "visible-face driven ray casting (Ribeiro et al. 2007)", makeVfRay, 2},
+      // 3: the face-creation histogram counted only in statistics frames, not timed ones (stop 13).
+      {"vfray", "VF-Ray", "visible-face driven ray casting (Ribeiro et al. 2007)", makeVfRay, 3},
 #endif
 #if UMVR_HAVE_BUNYK
       // 3: edge functions on vertices relative to the pixel, the exit test inline (stop 12);

@@ -351,12 +351,13 @@ TEST(ScriptsOnResults, ReadmeTablesRewriteOnlyTheMeasuredSection) {
   EXPECT_NE(readme.find(heap), std::string::npos) << heap << "\n" << readme;
 }
 
-// A matrix of VF-Ray and ME-Ray on a small cube named `dataset` at 16², run into dir/raw/smoke.
+// A matrix of VF-Ray and ME-Ray on a small cube named `dataset` at 16², with statistics frames,
+// run into dir/raw/smoke.
 Result runSmokeMatrix(const fs::path& dir, const std::string& dataset) {
   fs::create_directories(dir);
   std::ofstream(dir / "smoke.json") << R"({"name": "smoke", "algorithms": ["vfray", "meray"], "datasets": [{"name": ")"
                                     << dataset << R"(", "mesh": "builtin:cube-4-tet5"}], "sizes": [16], "repeat": 1,
-      "timeLimitSeconds": 120})";
+      "statisticsSizes": [16], "timeLimitSeconds": 120})";
   return runShell(umvrBinary().string() + " matrix " + (dir / "smoke.json").string() + " --raw-dir " +
                   (dir / "raw").string() + " --manifest " + (dir / "none.json").string());
 }

@@ -244,7 +244,7 @@ MatrixConfig loadMatrixConfig(const std::string& path, const std::string& manife
   }
   if (!j.is_object()) throw InputError(path + ": expected a JSON object");
   static const std::vector<std::string> known = {"name", "description", "algorithms", "datasets", "sizes",
-                                                 "cachegrindSizes", "cachegrindAlgorithms", "options",
+                                                 "cachegrindSizes", "cachegrindAlgorithms", "statisticsSizes", "options",
                                                  "integrator", "threads", "repeat", "repeatBySize",
                                                  "timeLimitSeconds", "skipOverTimeLimit", "memoryLimitBytes",
                                                  "pinFastestCpu", "selftest"};
@@ -297,6 +297,10 @@ MatrixConfig loadMatrixConfig(const std::string& path, const std::string& manife
     if (j.contains("cachegrindSizes")) c.cachegrindSizes = sizeList(j["cachegrindSizes"], path + ": cachegrindSizes");
     if (j.contains("cachegrindAlgorithms"))
       c.cachegrindAlgorithms = algorithmNames(j["cachegrindAlgorithms"], path + ": cachegrindAlgorithms");
+    if (j.contains("statisticsSizes")) c.statisticsSizes = sizeList(j["statisticsSizes"], path + ": statisticsSizes");
+    for (const auto& size : c.statisticsSizes)
+      if (std::find(c.sizes.begin(), c.sizes.end(), size) == c.sizes.end())
+        throw InputError(path + ": statisticsSizes: " + size + " is not one of 'sizes'");
     c.optionSets = j.value("options", json::object());
     if (!c.optionSets.is_object()) throw InputError(path + ": 'options' must be an object {\"algorithm\": [[...], ...]}");
     for (const auto& [algo, sets] : c.optionSets.items()) {
@@ -395,6 +399,7 @@ std::vector<MatrixCell> expandCells(const MatrixConfig& c, const std::string& ra
     const auto bySize = c.repeatBySize.find(size);
     r.repeat = cachegrind ? 1 : bySize != c.repeatBySize.end() ? bySize->second : c.repeat;
     r.counters = cachegrind ? "cachegrind" : "perf";
+    r.statistics = !cachegrind && std::find(c.statisticsSizes.begin(), c.statisticsSizes.end(), size) != c.statisticsSizes.end();
     if (c.selftest.is_object()) {
       if (c.selftest.value("crashAtSize", "") == size) r.selftestCrash = true;
       if (c.selftest.value("sleepAtSize", "") == size) r.selftestSleepSeconds = c.selftest.value("sleepSeconds", 60.0);

@@ -36,6 +36,10 @@ struct MatrixConfig {
   std::vector<std::string> sizes;             // "WxH"
   std::vector<std::string> cachegrindSizes;   // extra cells run with --counters cachegrind
   std::vector<std::string> cachegrindAlgorithms;  // empty = all of `algorithms`
+  // Sizes whose (plain) cells also render a statistics frame (`umvr run --statistics`):
+  // VF-Ray's face-creation histogram, untimed. One extra frame per cell of a renderer that has
+  // statistics, so the biggest images leave it out.
+  std::vector<std::string> statisticsSizes;
   nlohmann::json optionSets;                  // {"vfray": [[], ["precision=float"]]}
   std::string integrator = "psi1024";
   int threads = 1;

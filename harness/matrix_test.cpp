@@ -232,6 +232,53 @@ TEST_F(HarnessTest, CellsRunSizeBySizeWithTheirRepeats) {
   EXPECT_EQ(repeats, (std::vector<int>{3, 3, 3, 3, 1, 1, 1, 1, 1, 1, 1, 1}));
 }
 
+// statisticsSizes adds a statistics frame to the plain cells of those sizes only (never to a
+// cachegrind cell, whose counts must be of the timed frames alone).
+TEST_F(HarnessTest, StatisticsFramesOnlyAtTheirSizes) {
+  const std::string config = writeConfig({{"name", "stats"},
+                                          {"algorithms", {"vfray"}},
+                                          {"datasets", {{{"name", "a"}, {"mesh", "builtin:cube-2-tet5"}}}},
+                                          {"sizes", {8, 16}},
+                                          {"cachegrindSizes", {8}},
+                                          {"statisticsSizes", {8}}});
+  std::vector<std::pair<std::string, bool>> cells;
+  for (const MatrixCell& cell : expandCells(loadMatrixConfig(config, ""), path("raw")))
+    cells.emplace_back(cell.key, cell.run.statistics);
+  const std::vector<std::pair<std::string, bool>> expected = {
+      {"vfray/a/8", true}, {"vfray/a/16", false}, {"vfray/a/8-cachegrind", false}};
+  EXPECT_EQ(cells, expected);
+}
+
+// `umvr run --statistics`: VF-Ray's histogram comes from one more frame, untimed; without the
+// flag no frame counts it. Either way the timed frames and their work are the same.
+TEST_F(HarnessTest, StatisticsFrameGivesTheHistogramOutsideTheTimedFrames) {
+  auto run = [&](bool statistics) {
+    std::vector<std::string> args = {"run", "--algorithm", "vfray", "--mesh", "builtin:cube-3-tet5", "--size", "24x24",
+                                     "--repeat", "2", "--counters", "none", "--out", path("s.json")};
+    if (statistics) args.push_back("--statistics");
+    const ChildResult r = umvr(args);
+    EXPECT_EQ(r.exitCode, 0) << r.outputTail;
+    return readJson(path("s.json"));
+  };
+  const json off = run(false), on = run(true);
+  EXPECT_FALSE(off["statisticsFrame"].get<bool>());
+  EXPECT_TRUE(on["statisticsFrame"].get<bool>());
+  EXPECT_TRUE(off["frame"]["faceCreationHistogram"].empty());
+  const json& h = on["frame"]["faceCreationHistogram"];
+  ASSERT_FALSE(h.empty());
+  std::uint64_t weighted = 0;
+  for (std::size_t k = 0; k < h.size(); ++k) weighted += k * h[k].get<std::uint64_t>();
+  EXPECT_EQ(weighted, on["frame"]["facesCreated"].get<std::uint64_t>());
+  EXPECT_EQ(on["frame"]["cellSteps"], off["frame"]["cellSteps"]);
+  EXPECT_EQ(on["renderSeconds"]["all"].size(), 2u);
+  EXPECT_EQ(on["parameters"]["statistics"], true);
+  // A renderer without costly statistics renders no extra frame and says so.
+  const ChildResult r = umvr({"run", "--algorithm", "bunyk", "--mesh", "builtin:cube-3-tet5", "--size", "24x24",
+                              "--repeat", "1", "--counters", "none", "--statistics", "--out", path("b.json")});
+  ASSERT_EQ(r.exitCode, 0) << r.outputTail;
+  EXPECT_FALSE(readJson(path("b.json"))["statisticsFrame"].get<bool>());
+}
+
 TEST_F(HarnessTest, NonZeroExitKeepsTheChildsMessage) {
   const std::string config = writeConfig({{"name", "bad"},
                                           {"algorithms", {"reference"}},
@@ -296,6 +343,8 @@ TEST_F(HarnessTest, ConfigurationFieldsAreValidated) {
       {{{"cachegrindAlgorithms", {"nosuch"}}}, "cachegrindAlgorithms"},
       {{{"selftest", {{"crashAt", "8x8"}}}}, "selftest.crashAt"},
       {{{"repeatBySize", {{"16", 1}}}}, "repeatBySize.16: not one of 'sizes'"},
+      {{{"statisticsSizes", {16}}}, "statisticsSizes: 16x16 is not one of 'sizes'"},
+      {{{"statisticsSizes", "8"}}, "statisticsSizes: expected an array"},
       {{{"repeatBySize", {{"8", 0}}}}, "repeatBySize.8"},
       {{{"repeatBySize", {8, 1}}}, "'repeatBySize'"},
       {{{"skipOverTimeLimit", 1}}, "'skipOverTimeLimit'"},

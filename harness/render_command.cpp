@@ -35,7 +35,9 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--threads", args->threads, "Render threads")->check(CLI::Range(1, 256))->capture_default_str();
   app->add_option("--out", args->out, "Output image (.png 8-bit straight alpha; .exr/.pfm/.tif float premultiplied)")
       ->required();
-  app->add_option("--stats", args->stats, "Write timings, memory and frame statistics as JSON");
+  app->add_option("--stats", args->stats,
+                  "Write timings, memory and frame statistics as JSON (the frame then collects the costly "
+                  "statistics too, e.g. VF-Ray's face-creation histogram: for timings use `umvr run`)");
   app->add_option("--background", args->background,
                   "Composite over the opaque colour R,G,B (each 0..1) before writing: an opaque image");
   commands.emplace_back(app, [args]() {
@@ -58,6 +60,8 @@ void addRenderCommand(CLI::App& root, CommandList& commands) {
     auto renderer = createRenderer(args->algorithm, Options::parse(args->options));
     renderer->setThreads(args->threads);
     if (mpi) renderer->setShare(mpi->share());
+    // One frame, not a measurement: with --stats it collects everything there is to report.
+    renderer->setStatistics(!args->stats.empty());
     resolveDatasetName(args->scene);
     const Mesh mesh = loadSceneMesh(args->scene);
     if (mesh.cellType == CellType::Hex && !renderer->capabilities().hexes)

@@ -21,6 +21,9 @@ void addRunOptions(CLI::App& app, RunArgs& a) {
   app.add_option("--out", a.out, "Result JSON (written atomically)")->required();
   app.add_option("--image", a.image, "Also save the last frame (.png, .exr, .pfm, .tif)");
   app.add_flag("--load-only", a.loadOnly, "Load the mesh and exit (the peak-RSS baseline)");
+  app.add_flag("--statistics", a.statistics,
+               "After the timed frames, render one more, untimed and uncounted, with the renderer's costly "
+               "statistics on (VF-Ray's face-creation histogram); the frame statistics reported are its");
   // Test hooks: an empty group hides them from --help.
   app.add_option("--selftest-allocate", a.selftestAllocateBytes, "Allocate and touch BYTES, then exit")
       ->group("")
@@ -69,6 +72,7 @@ std::vector<std::string> toArgv(const RunArgs& a) {
   add("--out", a.out);
   add("--image", a.image);
   if (a.loadOnly) v.push_back("--load-only");
+  if (a.statistics) v.push_back("--statistics");
   if (a.selftestAllocate) add("--selftest-allocate", std::to_string(a.selftestAllocateBytes));
   if (a.selftestCrash) v.push_back("--selftest-crash");
   if (a.selftestSleepSeconds > 0) add("--selftest-sleep", std::to_string(a.selftestSleepSeconds));
@@ -105,7 +109,8 @@ nlohmann::json parametersJson(const RunArgs& a) {
           {"threads", a.threads},
           {"repeat", a.repeat},
           {"counters", a.counters},
-          {"loadOnly", a.loadOnly}};
+          {"loadOnly", a.loadOnly},
+          {"statistics", a.statistics}};
 }
 
 }  // namespace umvr

@@ -24,6 +24,7 @@ struct RunArgs {
   std::string out;                // result JSON
   std::string image;              // optional: save the image of the last frame
   bool loadOnly = false;          // load the mesh and exit: the RSS baseline
+  bool statistics = false;        // one more frame, untimed, with the renderer's statistics on
   // Hidden test hooks (never used by the matrix configs of the paper).
   std::uint64_t selftestAllocateBytes = 0;
   bool selftestAllocate = false;

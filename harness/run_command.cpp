@@ -143,6 +143,16 @@ int runOne(const RunArgs& a) {
     if (counters) counters->stop();
     if (frame == 0) stats = frameStats;  // every frame does the same work; keep the first
   }
+  // The statistics frame: the same work again with the costly statistics on, outside the
+  // timings and the counters (every MPI rank renders it, as every rank renders every frame).
+  const bool statisticsFrame = a.statistics && renderer->hasStatistics();
+  if (statisticsFrame) {
+    renderer->setStatistics(true);
+    FrameStats frameStats;
+    renderFrame(*renderer, view, integrator, image, frameStats, mpi.get(), nullptr);
+    renderer->setStatistics(false);
+    stats = frameStats;
+  }
   nlohmann::json ranks;
   if (mpi) {
     nlohmann::json mine = rankRecord(*mpi, timingJson(ownRenderSeconds), memory, stats);
@@ -168,6 +178,7 @@ int runOne(const RunArgs& a) {
   j["imageBytes"] = image.bytes();
   j["imageNanPixels"] = image.nanPixels();
   j["frame"] = toJson(stats);
+  j["statisticsFrame"] = statisticsFrame;  // frame statistics from an extra, untimed frame
   if (mpi) {
     j["rankCount"] = mpi->size();
     j["ranks"] = ranks;  // renderSeconds above: from the ranks' common start to rank 0's image

@@ -38,10 +38,19 @@ class Renderer {
   FrameShare share() const { return share_; }
   // The threads the frame is cut for: all of every process's threads.
   int cutThreads() const { return threads_ * share_.parts; }
+  // Statistics that cost a frame memory traffic (VF-Ray's face-creation histogram: a counter
+  // per face slot, reset every frame) are collected only in frames rendered with this on. The
+  // harness renders those apart from the timed frames (`umvr run --statistics`), so that no
+  // time or simulated miss in a result is a statistic's.
+  void setStatistics(bool on) { statistics_ = on; }
+  bool statistics() const { return statistics_; }
+  // Whether setStatistics changes what a frame collects (a statistics frame is worth rendering).
+  virtual bool hasStatistics() const { return false; }
 
  private:
   int threads_ = 1;
   FrameShare share_;
+  bool statistics_ = false;
 };
 
 }  // namespace umvr

@@ -27,7 +27,8 @@
 //                     are sorted at the end of the tile
 //   statistics (counted apart, not the algorithm's memory)
 //     creationCounts  per face slot: times the face was       2 B per face slot (8 B/tet);
-//                     created this frame (one per thread)     only for the paper's histogram
+//                     created this frame (one per thread)     only for the paper's histogram,
+//                                                             in statistics frames only
 //   per visible face
 //     computedFaces   face planes (depth, scalar) + the cell  56 B [32 B] per face created,
 //                     across + owning slot; cleared (size 0)  capacity = the largest set
@@ -120,6 +121,7 @@ class VfRay final : public Renderer {
 
   std::string_view name() const override { return "vfray"; }
   Capabilities capabilities() const override { return {true, true, true, true}; }
+  bool hasStatistics() const override { return true; }
   void prepare(const Mesh& mesh, CountingResource& memory) override;
   void render(const View& view, const Integrator& integrator, Image& image, FrameStats& stats) override;
   MemoryReport memory() const override;
@@ -362,7 +364,8 @@ void VfRay<Real>::castTile(const PixelRange& tile, const Integrator& integrator,
   Persistent& ps = *persistent_;
   Frame& fr = *frame_;
   Walker<Real> walker(*mesh_, fr.viewVertices.v.data(), ps.useSet, useNeighbours_ ? ps.neighbours.v.data() : nullptr,
-                      ps.faceSlots.v.data(), lane.computedFaces, lane.creationCounts.v.data(), integrator, counters);
+                      ps.faceSlots.v.data(), lane.computedFaces,
+                      statistics() ? lane.creationCounts.v.data() : nullptr, integrator, counters);
   PassCounters pass;
   countEntries(walker, tile, image, pass);
   auto& pieces = lane.pixelPieces;
@@ -407,7 +410,9 @@ void VfRay<Real>::render(const View& view, const Integrator& integrator, Image& 
   while (int(fr.lanes.size()) < threadCount) fr.lanes.push_back(std::make_unique<Lane>(fr.memory));
   for (int t = 0; t < threadCount; ++t) {
     Lane& lane = *fr.lanes[std::size_t(t)];
-    lane.creationCounts.assignExact(slots, 0);
+    // The histogram's counters cost a timed frame a reset and a scattered increment per
+    // creation (on SPX 2 % of its instructions and 20 % of its LL misses): statistics frames only.
+    if (statistics()) lane.creationCounts.assignExact(slots, 0);
     lane.computedFaces.ring = keptFaces_;
     lane.computedFaces.startFrame();
   }
@@ -443,14 +448,16 @@ void VfRay<Real>::render(const View& view, const Integrator& integrator, Image& 
   stats.degenerateEvents += counters.degenerateEvents;
   stats.unresolvedPixels += counters.lostWalks;
   // The histogram counts creations per face over the frame: the lanes' counts summed.
-  auto& counts = fr.lanes[0]->creationCounts.v;
-  for (int t = 1; t < threadCount; ++t) {
-    const auto& more = fr.lanes[std::size_t(t)]->creationCounts.v;
-    for (std::size_t k = 0; k < counts.size(); ++k)
-      counts[k] = std::uint16_t(std::min<std::uint32_t>(0xffff, std::uint32_t(counts[k]) + more[k]));
+  if (statistics()) {
+    auto& counts = fr.lanes[0]->creationCounts.v;
+    for (int t = 1; t < threadCount; ++t) {
+      const auto& more = fr.lanes[std::size_t(t)]->creationCounts.v;
+      for (std::size_t k = 0; k < counts.size(); ++k)
+        counts[k] = std::uint16_t(std::min<std::uint32_t>(0xffff, std::uint32_t(counts[k]) + more[k]));
+    }
+    for (const std::uint16_t n : counts)
+      if (n) stats.addHistogram(n);
   }
-  for (const std::uint16_t n : counts)
-    if (n) stats.addHistogram(n);
   const double visible = double(fr.visibleFaces.v.size());
   stats.extra["visibleFaces"] += visible;
   stats.extra["maxComputedFaces"] = std::max(stats.extra["maxComputedFaces"], double(pass.maxComputedFaces));

@@ -119,6 +119,7 @@ TEST(VfRay, FaceOptionsGiveTheSameImage) {
                           std::unique_ptr<Renderer>& r, CountingResource& memory) {
       r = makeWith(opts);
       r->setThreads(threads);
+      r->setStatistics(true);  // the histogram below
       r->prepare(scene.mesh, memory);
       Image image(scene.view.imageWidth, scene.view.imageHeight);
       r->render(scene.view, integrator, image, stats);
@@ -236,6 +237,34 @@ TEST(VfRay, MemoryReportMatchesCountingResource) {
     }
 }
 
+// The histogram is a statistics frame's alone: a frame without statistics counts nothing and
+// holds no counters, and draws the same image with the same work.
+TEST(VfRay, HistogramOnlyInStatisticsFrames) {
+  for (const HardScene& scene : hardScenes(33, CellType::Tet)) {
+    if (scene.name != "tet5-axis" && scene.name != "components") continue;
+    const Integrator integrator(IntegratorKind::Exact, scene.tf);
+    CountingResource memory;
+    auto vf = makeWith({});
+    vf->prepare(scene.mesh, memory);
+    Image plain(scene.view.imageWidth, scene.view.imageHeight), counted = plain, again = plain;
+    FrameStats s0, s1, s2;
+    vf->render(scene.view, integrator, plain, s0);
+    EXPECT_TRUE(s0.faceCreationHistogram.empty()) << scene.name;
+    EXPECT_EQ(vf->memory().statisticsPeakBytes, 0u) << scene.name;
+    vf->setStatistics(true);
+    vf->render(scene.view, integrator, counted, s1);
+    vf->setStatistics(false);
+    vf->render(scene.view, integrator, again, s2);
+    EXPECT_FALSE(s1.faceCreationHistogram.empty()) << scene.name;
+    EXPECT_GT(vf->memory().statisticsPeakBytes, 0u) << scene.name;
+    EXPECT_TRUE(s2.faceCreationHistogram.empty()) << scene.name;
+    EXPECT_EQ(maxAbsDifference(plain, counted), 0.0) << scene.name;
+    EXPECT_EQ(maxAbsDifference(plain, again), 0.0) << scene.name;
+    EXPECT_EQ(s0.cellSteps, s1.cellSteps) << scene.name;
+    EXPECT_EQ(s0.facesCreated, s1.facesCreated) << scene.name;
+  }
+}
+
 // Every face a ray leaves a cell through is created at least once in the frame; with the
 // tet meshes' unique exit per cell, the distinct faces created are the (cell, face) pairs
 // whose triangle holds some pixel centre as a back face, found here by brute force.
@@ -244,6 +273,7 @@ TEST(VfRay, CreationHistogramCountsDistinctFaces) {
     if (scene.name != "tet5-axis" && scene.name != "tunnel-oblique" && scene.name != "components") continue;
     CountingResource memory;
     auto vf = makeWith({});
+    vf->setStatistics(true);
     const Agreement a = compareWithReference(*vf, memory, scene, IntegratorKind::Exact);
     std::uint64_t distinct = 0, weighted = 0;
     for (std::size_t k = 0; k < a.stats.faceCreationHistogram.size(); ++k) {

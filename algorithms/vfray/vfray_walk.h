@@ -35,6 +35,7 @@ class Walker {
  public:
   using Face = ComputedFace<Real>;
 
+  // `creations`: the thread's creation counts (statistics frames), or nullptr (none counted).
   Walker(const Mesh& mesh, const ViewPoint<Real>* view, const UseSet& useSet, const std::uint32_t* neighbours,
          std::uint32_t* slots, FaceStore<Real>& store, std::uint16_t* creations, const Integrator& integrator,
          WalkCounters& counters)
@@ -145,7 +146,7 @@ class Walker {
     const std::uint32_t at = store_.add(f);
     std::atomic_ref(slots_[key]).store(at, std::memory_order_relaxed);
     ++counters_.facesCreated;
-    if (creations_[key] != 0xffff) ++creations_[key];  // the thread's own counts
+    if (creations_ && creations_[key] != 0xffff) ++creations_[key];  // the thread's own counts
     return at;
   }
 

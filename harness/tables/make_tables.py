@@ -499,9 +499,12 @@ def claims(runs, raw_dir, paper):
             if created:
                 hs.append((d, s, sum(h[1:3]) / created, created))
     if not hs:
-        L += ["Verdict: **not measurable here**: no VF-Ray run with a face creation histogram.", ""]
+        L += ["Verdict: **not measurable here**: no VF-Ray run with a face creation histogram (a run counts it "
+              "only in its untimed statistics frame: the matrix config's `statisticsSizes`).", ""]
     else:
         hs.sort(key=lambda x: (x[0], int(str(x[1]).split("x")[0])))
+        L += ["From the runs' untimed statistics frames (`umvr run --statistics`, the sizes in the config's "
+              "`statisticsSizes`; no timed frame counts the histogram).", ""]
         for d, s, f, c in hs:
             L.append(f"- {d} {s}: {100 * f:.1f}% of {c} distinct faces created once or twice")
         held = [h for h in hs if h[2] > 0.5]
