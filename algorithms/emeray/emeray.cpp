@@ -11,7 +11,8 @@
 //                         neighbours 16 B/tet (48 B/hex)
 //   per frame             viewVertices 24 B/vertex, pixelEntryOffsets 4 B/pixel,
 //                         pixelEntries 16 B per (pixel, entry face)
-//   statistics only       statsFaceCounts 4 B per cell triangle, with histogram=true
+//   statistics only       statsFaceCounts 4 B per cell triangle, in statistics frames only
+//                         (Renderer::setStatistics; `umvr run --statistics`)
 //
 // Deviations from the paper: those of ME-Ray (meray.cpp): degeneracies resolved by the exact
 // perturbed predicate rather than through the Use_Sets, quads as two triangles, the neighbour

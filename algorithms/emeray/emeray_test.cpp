@@ -6,6 +6,7 @@
 
 #include "../common/error.h"
 #include "../common/registry.h"
+#include "../common/hard_scenes.h"
 #include "../meray/memory_check.h"
 #include "../meray/meray.h"
 #include "../reference/compare.h"
@@ -60,8 +61,9 @@ TEST(EmeRay, HistogramCountsEveryComputation) {
   const auto scenes = hardScenes(33);
   for (const HardScene& scene : {scenes[0], scenes[12]}) {  // a tet and a hex scene
     CountingResource memory;
-    Options options = Options::parse({"histogram=true"});
+    Options options;
     auto renderer = makeEmeRay(options);
+    renderer->setStatistics(true);
     const Agreement a = compareWithReference(*renderer, memory, scene);
     std::uint64_t computations = 0, faces = 0;
     for (std::size_t k = 0; k < a.stats.faceCreationHistogram.size(); ++k) {
@@ -82,10 +84,46 @@ TEST(EmeRay, HistogramCountsEveryComputation) {
   }
 }
 
+// A frame without statistics (every timed frame) counts no histogram and holds no counters,
+// with the same image and work as a statistics frame; a statistics frame's counters are on the
+// statistics account, never in the peak heap.
+TEST(EmeRay, HistogramOnlyInStatisticsFrames) {
+  const HardScene scene = hardScenes(24)[0];
+  CountingResource memory;  // outlives the renderer, which frees into it
+  Options options;
+  auto renderer = makeEmeRay(options);
+  ASSERT_TRUE(renderer->hasStatistics());
+  renderer->prepare(scene.mesh, memory);
+  const Integrator integrator(IntegratorKind::Psi1024, scene.tf);
+  auto frame = [&](bool statistics, FrameStats& stats) {
+    renderer->setStatistics(statistics);
+    Image image(scene.view.imageWidth, scene.view.imageHeight);
+    renderer->render(scene.view, integrator, image, stats);
+    return image;
+  };
+  FrameStats plain, counted, plainAgain;
+  const Image a = frame(false, plain);
+  const std::uint64_t plainPeak = renderer->memory().peakTotalBytes;
+  const Image b = frame(true, counted);
+  const Image c = frame(false, plainAgain);
+  EXPECT_TRUE(plain.faceCreationHistogram.empty());
+  EXPECT_TRUE(plainAgain.faceCreationHistogram.empty());
+  ASSERT_FALSE(counted.faceCreationHistogram.empty());
+  EXPECT_EQ(plain.facesCreated, counted.facesCreated);
+  EXPECT_EQ(plain.cellSteps, counted.cellSteps);
+  EXPECT_EQ(maxAbsDifference(a, b), 0.0);
+  EXPECT_EQ(maxAbsDifference(a, c), 0.0);
+  EXPECT_EQ(renderer->memory().peakTotalBytes, plainPeak);  // the counters are not the algorithm's
+  EXPECT_GT(renderer->memory().statisticsPeakBytes, 0u);
+  EXPECT_EQ(memory.statisticsCurrentBytes(), 0u);  // released by the frame without statistics
+  // ME-Ray, which counts nothing more in a statistics frame, says so.
+  EXPECT_FALSE(makeMeRay(options)->hasStatistics());
+}
+
 TEST(EmeRay, RejectsUnknownOption) {
   EXPECT_THROW(createRenderer("emeray", Options::parse({"nosuchoption=1"})), InputError);
-  EXPECT_THROW(createRenderer("emeray", Options::parse({"histogram=maybe"})), InputError);
-  EXPECT_NO_THROW(createRenderer("emeray", Options::parse({"histogram=false"})));
+  // The old histogram option: replaced by the statistics frame (Renderer::setStatistics).
+  EXPECT_THROW(createRenderer("emeray", Options::parse({"histogram=true"})), InputError);
 }
 
 }  // namespace

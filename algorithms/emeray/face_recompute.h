@@ -2,9 +2,10 @@
 // needs a face's parameters they are computed again from the view-space vertices, so no
 // per-face memory is held at all; facesCreated counts these computations.
 //
-// With the option histogram=true, a counter per cell triangle ("statsFaceCounts", 4 B per
-// cell triangle, per frame; statistics only, not part of the algorithm) records how often
-// each face was computed, for FrameStats' faceCreationHistogram.
+// In a statistics frame (Renderer::setStatistics, `umvr run --statistics`: outside the timed
+// frames) a counter per cell triangle ("statsFaceCounts", 4 B per cell triangle; statistics
+// only, not part of the algorithm) records how often each face was computed, for FrameStats'
+// faceCreationHistogram. Other frames hold no counters and count nothing but facesCreated.
 #pragma once
 #include <algorithm>
 #include <cstdint>
@@ -24,24 +25,25 @@ namespace umvr {
 class EmeRayFaceRecompute {
  public:
   static constexpr std::string_view kAlgorithm = "emeray";
-  struct Config {
-    bool histogram = false;
-  };
-  static Config takeOptions(Options& options) { return {options.takeBool("histogram", false)}; }
+  static constexpr bool kHasStatistics = true;
+  struct Config {};
+  static Config takeOptions(Options&) { return {}; }
   // Nothing is stored, so there is nothing to share: each thread has its own (statistics only).
   static bool sharedByThreads(const Config&) { return false; }
   void setConcurrent(bool) {}
 
-  EmeRayFaceRecompute(CountingResource& memory, Config config)
-      : histogram_(config.histogram),
-        counts_(config.histogram ? memory.statistics("statsFaceCounts") : std::pmr::null_memory_resource()) {}
+  EmeRayFaceRecompute(CountingResource& memory, Config) : counts_(memory.statistics("statsFaceCounts")) {}
 
-  void beginFrame(const FaceContext& ctx, std::size_t cellFaces) {
+  void beginFrame(const FaceContext& ctx, std::size_t cellFaces, bool statistics) {
     ctx_ = ctx;
+    histogram_ = statistics;
     if (histogram_) {
       resizeDiscarding(counts_, cellFaces);
       std::fill(counts_.begin(), counts_.end(), 0u);
       peakCountBytes_ = std::max(peakCountBytes_, capacityBytes(counts_));
+    } else {
+      counts_.clear();
+      counts_.shrink_to_fit();
     }
   }
 
@@ -54,6 +56,7 @@ class EmeRayFaceRecompute {
 
   void endFrame(FrameStats& stats) {
     stats.extra["faceStoreSize"] += 0;
+    if (!histogram_) return;
     for (const std::uint32_t n : counts_)
       if (n) stats.addHistogram(n);
   }
@@ -63,12 +66,11 @@ class EmeRayFaceRecompute {
   std::uint64_t framePeakBytes() const { return 0; }
   std::uint64_t statisticsPeakBytes() const { return peakCountBytes_; }
   void addMemory(std::vector<MemoryEntry>& out) const {
-    if (histogram_)
-      out.push_back({"statsFaceCounts", Lifetime::PerFrame, capacityBytes(counts_), peakCountBytes_, Account::Statistics});
+    out.push_back({"statsFaceCounts", Lifetime::PerFrame, capacityBytes(counts_), peakCountBytes_, Account::Statistics});
   }
 
  private:
-  bool histogram_;
+  bool histogram_ = false;
   FaceContext ctx_;
   std::pmr::vector<std::uint32_t> counts_;
   std::uint64_t peakCountBytes_ = 0;

@@ -40,6 +40,7 @@ namespace umvr {
 class MeRayFaceStore {
  public:
   static constexpr std::string_view kAlgorithm = "meray";
+  static constexpr bool kHasStatistics = false;  // facesCreated is all it counts, in every frame
   static constexpr std::uint32_t kNoFace = 0xffffffffu;
   static constexpr std::uint32_t kBlockShift = 12;
   static constexpr std::uint32_t kBlockFaces = 1u << kBlockShift;
@@ -60,7 +61,7 @@ class MeRayFaceStore {
     for (FaceParams<double>* b : blocks_) faceMemory_->deallocate(b, kBlockBytes, alignof(FaceParams<double>));
   }
 
-  void beginFrame(const FaceContext& ctx, std::size_t cellFaces) {
+  void beginFrame(const FaceContext& ctx, std::size_t cellFaces, bool /*statistics*/) {
     ctx_ = ctx;
     concurrent_ = false;
     resizeDiscarding(slots_, cellFaces);

@@ -5,7 +5,8 @@
 //   static constexpr std::string_view kAlgorithm;      registry key
 //   struct Config; static Config takeOptions(Options&);
 //   FaceStore(CountingResource&, Config)
-//   void beginFrame(const FaceContext&, std::size_t cellFaces)
+//   static constexpr bool kHasStatistics;             whether a statistics frame collects more
+//   void beginFrame(const FaceContext&, std::size_t cellFaces, bool statistics)
 //   FaceParams<double> or const&  params(cellFace, acrossCellFace, tri, FrameStats&)
 //   void endFrame(FrameStats&)
 //   static bool sharedByThreads(const Config&); void setConcurrent(bool)   (one store, all threads)
@@ -51,6 +52,7 @@ class RayCaster final : public Renderer {
 
   std::string_view name() const override { return FaceStore::kAlgorithm; }
   Capabilities capabilities() const override { return {true, true, true, true}; }
+  bool hasStatistics() const override { return FaceStore::kHasStatistics; }
 
   void prepare(const Mesh& mesh, CountingResource& memory) override {
     stores_.clear();
@@ -113,7 +115,7 @@ class RayCaster final : public Renderer {
     const int storeCount = shared ? 1 : threadCount;
     while (int(stores_.size()) < storeCount) stores_.push_back(std::make_unique<FaceStore>(*memory_, config_));
     const FaceContext ctx{frame_->viewVertices.data(), mesh.scalars.data()};
-    for (int t = 0; t < storeCount; ++t) stores_[std::size_t(t)]->beginFrame(ctx, cellFaces);
+    for (int t = 0; t < storeCount; ++t) stores_[std::size_t(t)]->beginFrame(ctx, cellFaces, statistics());
     buildEntryLists<kFaces>(mesh, adjacency_->neighbours.data(), frame_->viewVertices.data(), width, height,
                             frame_->lists, *stores_[0], stats);
     if (shared) stores_[0]->setConcurrent(threadCount > 1);
