@@ -3,7 +3,10 @@ execute_process(COMMAND git -C ${GIT_DIR} rev-parse --short=12 HEAD OUTPUT_VARIA
 if(NOT rc EQUAL 0 OR UMVR_GIT_SHA STREQUAL "")
   set(UMVR_GIT_SHA "unknown")
 else()
-  execute_process(COMMAND git -C ${GIT_DIR} status --porcelain --untracked-files=no OUTPUT_VARIABLE dirty ERROR_QUIET)
+  # "-dirty": a tracked source differs from HEAD. results/ holds no source, only what the
+  # binaries measured: a matrix writing there beside a build must not mark that build dirty.
+  execute_process(COMMAND git -C ${GIT_DIR} status --porcelain --untracked-files=no -- ":(exclude)results"
+                  OUTPUT_VARIABLE dirty ERROR_QUIET)
   if(NOT dirty STREQUAL "")
     set(UMVR_GIT_SHA "${UMVR_GIT_SHA}-dirty")
   endif()
