@@ -23,7 +23,7 @@ void addRunOptions(CLI::App& app, RunArgs& a) {
   app.add_flag("--load-only", a.loadOnly, "Load the mesh and exit (the peak-RSS baseline)");
   app.add_flag("--statistics", a.statistics,
                "After the timed frames, render one more, untimed and uncounted, with the renderer's costly "
-               "statistics on (VF-Ray's face-creation histogram); the frame statistics reported are its");
+               "statistics on (VF-Ray's and EME-Ray's face-creation histograms); the frame statistics reported are its");
   // Test hooks: an empty group hides them from --help.
   app.add_option("--selftest-allocate", a.selftestAllocateBytes, "Allocate and touch BYTES, then exit")
       ->group("")
