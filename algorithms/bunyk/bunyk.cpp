@@ -28,8 +28,9 @@
 // quad is split as ARCHITECTURE.md says, so a hex has 12 faces); the shared Integrator instead of
 // the paper's; per-pixel lists are contiguous arrays filled in two passes (count, fill)
 // rather than linked lists; a face's planes and its two cells are one 32 B record
-// (faceRecords, allocated in prepare, planes refilled per frame) beside its vertex ids; edge functions are evaluated on the vertices relative to the pixel
-// centre, exactly antisymmetric, so that faces sharing an edge agree; the default exit rule
+// (faceRecords, allocated in prepare, planes refilled per frame) beside its vertex ids; edge
+// functions are evaluated on the vertices relative to the pixel centre, exactly antisymmetric,
+// so that faces sharing an edge agree; the default exit rule
 // (exit=progress) takes a candidate at the current depth (a zero-length step through a grazed
 // edge or vertex) only when none lies beyond it, exit=nearest is the paper's rule as written;
 // ties and zero edge functions are counted as degenerate events, never resolved; a walk that finds no exit,
