@@ -447,6 +447,51 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsThatSharedTheirCpu) {
   EXPECT_EQ(table2.find("‡"), std::string::npos) << table2;
 }
 
+// A run whose CPU probe (before or after it) was much slower than the fastest probe of the
+// runs is marked in the time tables, named in the note, and the pixel-scaling claim says which
+// of its steps rest on such a run.
+TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredWhileTheHostWasSlow) {
+  if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  if (!fs::exists(umvrBinary())) GTEST_SKIP() << "umvr not built at " << umvrBinary();
+  const fs::path dir = fs::temp_directory_path() / ("umvr-host-slow-tables-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "smoke.json") << R"({"name": "smoke", "algorithms": ["vfray", "meray"], "datasets": [{"name":
+      "cube", "mesh": "builtin:cube-4-tet5"}], "sizes": [16, 32], "repeat": 1, "timeLimitSeconds": 120})";
+  const Result m = runShell(umvrBinary().string() + " matrix " + (dir / "smoke.json").string() + " --raw-dir " +
+                            (dir / "raw").string() + " --manifest " + (dir / "none.json").string());
+  ASSERT_EQ(m.status, 0) << m.output;
+  // The test's own machine may drift: set every probe, then slow two of them down.
+  for (const char* algorithm : {"vfray", "meray"})
+    for (const char* size : {"16", "32"}) {
+      const fs::path p = dir / "raw" / "smoke" / algorithm / "cube" / (std::string(size) + ".json");
+      nlohmann::json j = nlohmann::json::parse(readText(p));
+      nlohmann::json& c = j["cpuChoice"];
+      ASSERT_TRUE(c.contains("probeSecondsAfter")) << c.dump();
+      for (auto& t : c["probeSeconds"]) t = 0.010;
+      for (auto& t : c["probeSecondsAfter"]) t = 0.010;
+      if (std::string(algorithm) == "meray" && std::string(size) == "16") c["probeSecondsAfter"][0] = 0.020;
+      if (std::string(algorithm) == "vfray" && std::string(size) == "32")
+        for (auto& t : c["probeSeconds"]) t = 0.030;
+      std::ofstream(p) << j.dump(2);
+    }
+  const Result r = makeSmokeTables(dir);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string table3 = readText(dir / "out" / "table3.md"), claims = readText(dir / "out" / "CLAIMS.md");
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  const std::size_t row = table3.find("| cube | 16x16 | ");
+  ASSERT_NE(row, std::string::npos) << table3;
+  const std::string line = table3.substr(row, table3.find('\n', row) - row);
+  EXPECT_EQ(line.find("§"), line.rfind("§")) << "only ME-Ray's cell: " << line;
+  EXPECT_NE(line.find("%§ |"), std::string::npos) << line;
+  EXPECT_NE(table3.find("in 2 of the 4 probed runs the CPU probe"), std::string::npos) << table3;
+  EXPECT_NE(table3.find("slowest: VF-Ray cube 32x32 3.00×, ME-Ray cube 16x16 2.00×"), std::string::npos) << table3;
+  EXPECT_NE(claims.find("cube 16x16 → 32x32: "), std::string::npos) << claims;
+  EXPECT_NE(claims.find("§ host slow at 32x32"), std::string::npos) << claims;
+  EXPECT_NE(claims.find("Steps with a run measured while the host was slow (§, results/table3.md): 1 of 1; no "
+                        "step is without one."), std::string::npos) << claims;
+}
+
 // The face-creation claim is checked on VF-Ray's histogram: it holds where more than half the
 // distinct faces were created once or twice, and the verdict says where it does not.
 TEST(ScriptsOnResults, FaceCreationClaimFollowsTheHistogram) {

@@ -237,17 +237,22 @@ Outcome runMeasured(const MatrixConfig& c, RunArgs run, const std::string& resul
   // valgrind runs the render 20-100x slower: its cells get ten times the limit.
   limits.timeLimitSeconds = c.timeLimitSeconds * (run.counters == "cachegrind" ? 10 : 1);
   if (applyMemoryLimit) limits.memoryLimitBytes = c.memoryLimitBytes;
-  json cpuChoice = {{"pinned", false}};
+  // Probe the CPUs before every cell and the one it ran on after it, even where there is
+  // none to choose: the probe's times are the record of how fast the host served the cell,
+  // so the tables can flag the cells of a long matrix that ran while the host was slow.
   const std::vector<int> cpus = allowedCpus();
+  const std::vector<double> probe = probeCpus(cpus);
+  json cpuChoice = {{"pinned", false}, {"cpus", cpus}, {"probeSeconds", probe}};
   if (c.pinFastestCpu && run.threads == 1 && cpus.size() > 1) {
-    const std::vector<double> probe = probeCpus(cpus);
     if (const int k = fastest(probe); k >= 0) {
       limits.cpu = cpus[std::size_t(k)];
-      cpuChoice = {{"pinned", true}, {"cpu", limits.cpu}, {"cpus", cpus}, {"probeSeconds", probe}};
+      cpuChoice["pinned"] = true;
+      cpuChoice["cpu"] = limits.cpu;
     }
   }
   const std::vector<std::string> argv = childArgv(run);
   const ChildResult r = runChild(argv, limits, log);
+  cpuChoice["probeSecondsAfter"] = probeCpus(limits.cpu >= 0 ? std::vector<int>{limits.cpu} : cpus);
   Outcome out;
   out.interrupted = r.interrupted;
   if (!r.ok()) out.diskFull = diskFullLine(r.outputTail);

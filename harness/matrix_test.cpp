@@ -589,9 +589,14 @@ TEST_F(HarnessTest, TinyMatrixWritesEveryFieldAndARerunSkipsDoneCells) {
     // Where the machine has several CPUs, the cell ran on the one its probe found fastest.
     const std::vector<int> cpus = allowedCpus();
     ASSERT_EQ(j["cpuChoice"]["pinned"].get<bool>(), cpus.size() > 1) << j["cpuChoice"].dump();
+    // The host's speed before and after the cell is recorded either way (the tables' drift flag).
+    const std::vector<double> probe = j["cpuChoice"]["probeSeconds"].get<std::vector<double>>();
+    ASSERT_EQ(probe.size(), cpus.size());
+    for (double s : probe) EXPECT_GT(s, 0.0);
+    const std::vector<double> after = j["cpuChoice"]["probeSecondsAfter"].get<std::vector<double>>();
+    ASSERT_EQ(after.size(), cpus.size() > 1 ? 1u : cpus.size());
+    for (double s : after) EXPECT_GT(s, 0.0);
     if (cpus.size() > 1) {
-      const std::vector<double> probe = j["cpuChoice"]["probeSeconds"].get<std::vector<double>>();
-      ASSERT_EQ(probe.size(), cpus.size());
       const int chosen = j["cpuChoice"]["cpu"].get<int>();
       EXPECT_EQ(chosen, cpus[std::size_t(fastest(probe))]);
       EXPECT_EQ(j["context"]["cpuAffinity"], json::array({chosen})) << "the child itself saw one CPU";

@@ -100,6 +100,64 @@ def contended_note(runs):
             "`make reproduce-tables RERUN_CONTENDED=1` measures them again."]
 
 
+# A run was measured while the host was slow when the CPU probe around it (harness/cpu_choice.h:
+# before the run and after it, on the CPU it ran on; `cpuChoice` in the raw result) took more
+# than this much longer than the fastest probe of all the runs in the table. Across a matrix
+# of hours the host's speed drifts, and a ratio between two runs measured apart then measures
+# the host as well as the renderers.
+HOST_SLOW_ABOVE = 0.15
+HOST_SLOW_MARK = "§"
+
+
+def probe_seconds(j):
+    """The probe's times on the CPU(s) the run used, before and after it; [] for a run made
+    before the matrix probed every cell (stop 15)."""
+    c = j.get("cpuChoice", {})
+    cpus, before, after = c.get("cpus", []), c.get("probeSeconds", []), c.get("probeSecondsAfter", [])
+    if not before or len(before) != len(cpus) or not after:
+        return []
+    if c.get("pinned"):
+        before = [before[cpus.index(c["cpu"])]] if c.get("cpu") in cpus else []
+    return [t for t in before + after if t > 0]
+
+
+def mark_host_speed(runs):
+    """Set each run's "hostSlowdown": its slowest probe over the fastest probe of all the runs
+    (None where it has no probe)."""
+    probes = {id(r): probe_seconds(r["json"]) for r in runs if r["status"] == "ok" and not r["cachegrind"]}
+    best = min((t for p in probes.values() for t in p), default=None)
+    for r in runs:
+        p = probes.get(id(r))
+        r["hostSlowdown"] = max(p) / best if p and best else None
+
+
+def host_slow(run):
+    return bool(run and run.get("hostSlowdown") and run["hostSlowdown"] > 1 + HOST_SLOW_ABOVE)
+
+
+def time_mark(run):
+    return contended_mark(run) + (HOST_SLOW_MARK if host_slow(run) else "")
+
+
+def host_speed_note(runs):
+    timed = [r for r in runs if r["status"] == "ok" and not r["cachegrind"]]
+    probed = [r for r in timed if r.get("hostSlowdown")]
+    if not probed:
+        return ["", f"Host speed: none of these {len(timed)} runs has the CPU probe of every cell (`cpuChoice."
+                "probeSecondsAfter`, recorded since stop 15), so a drift of the host between cells is not flagged "
+                "here."]
+    slow = sorted((r for r in probed if host_slow(r)), key=lambda r: -r["hostSlowdown"])
+    worst = ", ".join(f"{DISPLAY.get(r['algorithm'], r['algorithm'])} {r['dataset']} {r['size']} "
+                      f"{r['hostSlowdown']:.2f}×" for r in slow[:5])
+    line = (f"{HOST_SLOW_MARK}: in {len(slow)} of the {len(probed)} probed runs the CPU probe before or after the "
+            f"run took more than {HOST_SLOW_ABOVE:.0%} longer than the fastest probe of these runs"
+            + (f" (slowest: {worst})" if slow else "")
+            + ": the host served them slowly and their times are inflated beside the others'.")
+    if len(probed) < len(timed):
+        line += f" {len(timed) - len(probed)} runs were made before every cell was probed and are not flagged."
+    return ["", line]
+
+
 def ratio_table(runs, value_fn, unit_name, unit_fmt, measure, paper, mark=lambda run: ""):
     """Rows dataset x size (ours and the paper's); VF-Ray in absolute units, the others as % of
     VF-Ray, each cell "ours (paper: the paper's)" when the paper has the row; mark(run) is
@@ -222,11 +280,11 @@ def table3(runs, raw_dir, paper):
               "(`context.cpuAffinity`); ARCHITECTURE.md §5: a virtual machine may serve its CPUs at different "
               "speeds.", ""]
     L += ["## Render, wall clock (median)", ""] + ratio_table(runs, render_median, "s", lambda v: f"{v:.3f}",
-                                                             "time", paper, contended_mark)
+                                                             "time", paper, time_mark)
     L += ["", "## Render, process CPU time (median)", ""] + ratio_table(runs, render_cpu_median, "s",
                                                                         lambda v: f"{v:.3f}", "time", paper,
-                                                                        contended_mark)
-    L += contended_note(runs)
+                                                                        time_mark)
+    L += contended_note(runs) + host_speed_note(runs)
     L += ["", "## Prepare", ""] + ratio_table(runs, lambda j: j["prepareSeconds"], "s", lambda v: f"{v:.3f}",
                                               None, None)
     return L + failures(runs)
@@ -332,18 +390,27 @@ def time_per_pixel_claim(n, idx, paper):
                 continue
             ours = t[b] / t[a]
             theirs = pt[b]["vfray"] / pt[a]["vfray"] if a in pt and b in pt else None
-            steps.append((d, a, b, t[a], t[b], ours, theirs))
+            slow = [s for s in (a, b) if host_slow(idx[("vfray", d, s)])]
+            steps.append((d, a, b, t[a], t[b], ours, theirs, slow))
     if not steps:
         return L + ["Verdict: **not measurable here**: no dataset with VF-Ray runs at two sizes a factor 4 in pixels "
                     "apart.", ""]
-    for d, a, b, ta, tb, ours, theirs in steps:
+    for d, a, b, ta, tb, ours, theirs, slow in steps:
         paper_part = f" (paper: ×{theirs:.2f})" if theirs else ""
-        L.append(f"- {d} {a} → {b}: {ta:.3f} → {tb:.3f} s, ×{ours:.2f}{paper_part}")
+        slow_part = f" {HOST_SLOW_MARK} host slow at {' and '.join(slow)}" if slow else ""
+        L.append(f"- {d} {a} → {b}: {ta:.3f} → {tb:.3f} s, ×{ours:.2f}{paper_part}{slow_part}")
     lo, hi = PROPORTIONAL_STEP
-    held = [x for x in steps if lo <= x[5] <= hi]
-    verdict = "holds" if len(held) == len(steps) else ("does not hold" if not held else
-                                                       f"holds in {len(held)} of {len(steps)} steps")
-    L += ["", f"Verdict: **{verdict}**.", ""]
+
+    def verdict(chosen):
+        held = [x for x in chosen if lo <= x[5] <= hi]
+        return "holds" if len(held) == len(chosen) else ("does not hold" if not held else
+                                                         f"holds in {len(held)} of {len(chosen)} steps")
+    L += ["", f"Verdict: **{verdict(steps)}**.", ""]
+    steady = [x for x in steps if not x[7]]
+    if len(steady) < len(steps):
+        L += [f"Steps with a run measured while the host was slow ({HOST_SLOW_MARK}, results/table3.md): "
+              f"{len(steps) - len(steady)} of {len(steps)}"
+              + (f"; without them the claim {verdict(steady)}." if steady else "; no step is without one."), ""]
     both = sorted(x[5] / x[6] for x in steps if x[6])
     if both:
         k = len(both)
@@ -551,6 +618,7 @@ def main():
     ap.add_argument("--paper", default=None, help="the paper's numbers (default results/paper/)")
     args = ap.parse_args()
     runs, _ = load(args.raw)
+    mark_host_speed(runs)
     paper = load_paper(args.paper) if args.paper else load_paper()
     os.makedirs(args.out, exist_ok=True)
     for name, lines in [("table2.md", table2(runs, args.raw, paper)), ("table3.md", table3(runs, args.raw, paper)),
