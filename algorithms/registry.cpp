@@ -37,10 +37,10 @@ const std::vector<AlgorithmEntry>& algorithms() {
       {"bunyk", "Bunyk", "ray casting with precomputed faces (Bunyk, Kaufman, Silva 1997)", makeBunyk, 4},
 #endif
 #if UMVR_HAVE_MERAY
-      {"meray", "ME-Ray", "memory-efficient ray casting (Pina et al. 2007)", makeMeRay, 2},
+      {"meray", "ME-Ray", "memory-efficient ray casting (Pina et al. 2007)", makeMeRay, 3},
 #endif
 #if UMVR_HAVE_EMERAY
-      {"emeray", "EME-Ray", "ME-Ray without a face store (Pina et al. 2007)", makeEmeRay, 2},
+      {"emeray", "EME-Ray", "ME-Ray without a face store (Pina et al. 2007)", makeEmeRay, 3},
 #endif
 #if UMVR_HAVE_ZSWEEP
       // 2: units in blocks of six (stop 8); 3 (stop 11, above) also covers stop 12's rounding of

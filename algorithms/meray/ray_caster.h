@@ -175,18 +175,22 @@ class RayCaster final : public Renderer {
     while (entry != end) {
       std::uint32_t cf = entry->cellFace;
       double zIn = entry->depth;
-      double sIn = store.params(cf, CellAdjacency::kNoCell, cellTriangle<kFaces>(mesh, cf / kFaces, cf % kFaces), stats)
-                       .scalarAt(p);
+      const Tri entryTri = cellTriangle<kFaces>(mesh, cf / kFaces, cf % kFaces);
+      double sIn = store.params(cf, CellAdjacency::kNoCell, entryTri, stats).scalarAt(p);
+      // The tet walk's entry triangle, clockwise in view space with p inside: the boundary
+      // face's outward triangle, then the previous exit reversed (as VF-Ray's walk carries it).
+      // Both are the cell's own outward face in a valid mesh; across a fold (two cells on one
+      // side of their shared face) the cell's own would be counter-clockwise, and tetExit's
+      // decision would then differ from VF-Ray's.
+      Tri in3 = entryTri;
       for (;;) {
         const std::uint32_t cell = cf / kFaces, in = cf % kFaces;
         std::uint32_t out;
         Tri outTri;
         if constexpr (kFaces == 4) {
-          // The shared tet exit from the entry face (the outward triangle `in`, clockwise in
-          // view space with p inside). A cell where no back face holds p (a folded or
-          // inverted cell) ends the ray as unresolved instead of walking on through it.
-          const std::uint32_t* v = mesh.cells.data() + std::size_t(cell) * 4;
-          const TetExit e = tetExit(v, v[kTetFaces[in][0]], v[kTetFaces[in][1]], v[kTetFaces[in][2]], point, p);
+          // The shared tet exit from the entry triangle. A cell where no back face holds p (a
+          // folded or inverted cell) ends the ray as unresolved instead of walking on through it.
+          const TetExit e = tetExit(mesh.cells.data() + std::size_t(cell) * 4, in3[0], in3[1], in3[2], point, p);
           if (e.degenerate) ++stats.degenerateEvents;
           if (e.face < 0) {
             resolved = false;
@@ -194,6 +198,7 @@ class RayCaster final : public Renderer {
           }
           out = std::uint32_t(e.face);
           outTri = Tri{e.b, e.a, e.d};
+          in3 = Tri{e.a, e.b, e.d};
         } else {
           Tri tris[12];
           cellTriangles(mesh, cell, tris);
