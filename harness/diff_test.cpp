@@ -447,7 +447,7 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsThatSharedTheirCpu) {
   EXPECT_EQ(table2.find("‡"), std::string::npos) << table2;
 }
 
-// A run whose CPU probe (before or after it) was much slower than the fastest probe of the
+// A run whose CPU probe (before or after it) was much slower than the median probe of the
 // runs is marked in the time tables, named in the note, and the pixel-scaling claim says which
 // of its steps rest on such a run.
 TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredWhileTheHostWasSlow) {

@@ -102,9 +102,9 @@ def contended_note(runs):
 
 # A run was measured while the host was slow when the CPU probe around it (harness/cpu_choice.h:
 # before the run and after it, on the CPU it ran on; `cpuChoice` in the raw result) took more
-# than this much longer than the fastest probe of all the runs in the table. Across a matrix
-# of hours the host's speed drifts, and a ratio between two runs measured apart then measures
-# the host as well as the renderers.
+# than this much longer than the median probe of all the runs in the table (the probe itself
+# varies by about ±7 % on a quiet host). Across a matrix of hours the host's speed drifts, and
+# a ratio between two runs measured apart then measures the host as well as the renderers.
 HOST_SLOW_ABOVE = 0.15
 HOST_SLOW_MARK = "§"
 
@@ -122,13 +122,15 @@ def probe_seconds(j):
 
 
 def mark_host_speed(runs):
-    """Set each run's "hostSlowdown": its slowest probe over the fastest probe of all the runs
+    """Set each run's "hostSlowdown": its slowest probe over the median probe of all the runs
     (None where it has no probe)."""
     probes = {id(r): probe_seconds(r["json"]) for r in runs if r["status"] == "ok" and not r["cachegrind"]}
-    best = min((t for p in probes.values() for t in p), default=None)
+    every = sorted(t for p in probes.values() for t in p)
+    median = (every[len(every) // 2] if len(every) % 2 else 0.5 * (every[len(every) // 2 - 1] + every[len(every) // 2])
+              ) if every else None
     for r in runs:
         p = probes.get(id(r))
-        r["hostSlowdown"] = max(p) / best if p and best else None
+        r["hostSlowdown"] = max(p) / median if p and median else None
 
 
 def host_slow(run):
@@ -150,7 +152,7 @@ def host_speed_note(runs):
     worst = ", ".join(f"{DISPLAY.get(r['algorithm'], r['algorithm'])} {r['dataset']} {r['size']} "
                       f"{r['hostSlowdown']:.2f}×" for r in slow[:5])
     line = (f"{HOST_SLOW_MARK}: in {len(slow)} of the {len(probed)} probed runs the CPU probe before or after the "
-            f"run took more than {HOST_SLOW_ABOVE:.0%} longer than the fastest probe of these runs"
+            f"run took more than {HOST_SLOW_ABOVE:.0%} longer than the median probe of these runs"
             + (f" (slowest: {worst})" if slow else "")
             + ": the host served them slowly and their times are inflated beside the others'.")
     if len(probed) < len(timed):
