@@ -385,6 +385,28 @@ std::string smokeClaim(const fs::path& dir, const std::string& heading) {
   return at == std::string::npos ? std::string() : claims.substr(at, claims.find("\n## ", at) - at);
 }
 
+// The peer table has one repeat count: a run with another one that would drop rows it does not
+// measure again fails before measuring, names the count to pass, and leaves the table as it was.
+TEST(ScriptsOnMalformedInput, PeerTableRefusesARepeatCountThatWouldDropRows) {
+  if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  const fs::path dir = fs::temp_directory_path() / ("umvr-peer-repeat-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string table = R"({"repeat": 1, "rows": [{"dataset": "blunt", "size": 1024, "algorithm": "vfray"}]})";
+  std::ofstream(dir / "peers.json") << table;
+  const Result r = runShell("/usr/bin/python3 " + (sourceDir() / "harness/tables/peer_table.py").string() +
+                            " --results " + dir.string() + " --work " + (dir / "work").string() +
+                            " --datasets blunt --sizes 512 --repeat 3");
+  const std::string after = readText(dir / "peers.json");
+  const bool wroteTable = fs::exists(dir / "peers.md");
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  EXPECT_NE(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("measured with --repeat 1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Pass --repeat 1"), std::string::npos) << r.output;
+  EXPECT_EQ(after, table);
+  EXPECT_FALSE(wroteTable);
+}
+
 // The tables show the paper's printed value beside ours in every cell, list the paper's rows
 // that were not run, and the cache table gives the paper's own sentence.
 TEST(ScriptsOnResults, TablesShowThePaperBesideOurs) {

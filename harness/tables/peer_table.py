@@ -64,6 +64,7 @@ def main():
             fail(f"{path}: {e}")
         return
     try:
+        check_repeat(Path(args.results) / "peers.json", args)
         umvr = umvr_binary(args.umvr)
         notes = Notes()
         datasets = discover_datasets(umvr, notes, args.datasets)
@@ -95,6 +96,23 @@ def main():
         print(f"peer-table: wrote {results / 'peers.md'} and {results / 'peers.json'}", file=sys.stderr)
     except AccuracyError as e:
         fail(str(e))
+
+
+def check_repeat(path, args):
+    """The table has one repeat count: refuse, before measuring anything, a run with another
+    one that would drop rows it does not measure again (they would vanish from the table)."""
+    try:
+        old = json.loads(Path(path).read_text())
+    except (OSError, json.JSONDecodeError):
+        return
+    if old.get("repeat", args.repeat) == args.repeat:
+        return
+    kept = [r for r in old.get("rows", []) if r["dataset"] not in args.datasets or r["size"] not in args.sizes]
+    if kept:
+        raise AccuracyError(f"{path}: its {len(old['rows'])} rows were measured with --repeat {old['repeat']}, and "
+                            f"{len(kept)} of them are outside this run's --datasets/--sizes; --repeat "
+                            f"{args.repeat} would drop them. Pass --repeat {old['repeat']}, or measure every row "
+                            "again (all datasets and sizes) with the new count.")
 
 
 def in_table_order(rows):
