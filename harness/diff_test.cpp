@@ -449,6 +449,9 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsThatSharedTheirCpu) {
     nlohmann::json& wall = j["renderSeconds"]["all"];
     for (std::size_t i = 0; i < wall.size(); ++i)
       wall[i] = wallPerCpu * j["renderCpuSeconds"]["all"][i].get<double>() + (wallPerCpu > 1 ? 0.01 : 0.0);
+    // Nor may its probes mark a run § (host slow): they are set equal.
+    for (const char* probe : {"probeSeconds", "probeSecondsAfter"})
+      for (auto& t : j["cpuChoice"][probe]) t = 0.010;
     std::ofstream(p) << j.dump(2);
   }
   const Result r = makeSmokeTables(dir);
