@@ -490,6 +490,9 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredWhileTheHostWasSlow) {
     for (const char* size : {"16", "32"}) {
       const fs::path p = dir / "raw" / "smoke" / algorithm / "cube" / (std::string(size) + ".json");
       nlohmann::json j = nlohmann::json::parse(readText(p));
+      // Nor may a busy test machine mark a run ‡ (wall over CPU): wall times set to the CPU's.
+      j["renderSeconds"]["all"] = j["renderCpuSeconds"]["all"];
+      j["renderSeconds"]["median"] = j["renderCpuSeconds"]["median"];
       nlohmann::json& c = j["cpuChoice"];
       ASSERT_TRUE(c.contains("probeSecondsAfter")) << c.dump();
       for (auto& t : c["probeSeconds"]) t = 0.010;
