@@ -351,15 +351,28 @@ TEST(ScriptsOnResults, ReadmeTablesRewriteOnlyTheMeasuredSection) {
   EXPECT_NE(readme.find(heap), std::string::npos) << heap << "\n" << readme;
 }
 
-// A matrix of VF-Ray and ME-Ray on a small cube named `dataset` at 16², with statistics frames,
-// run into dir/raw/smoke.
-Result runSmokeMatrix(const fs::path& dir, const std::string& dataset) {
+// A matrix of VF-Ray and ME-Ray on a small cube named `dataset` at `sizes` (a JSON list), with
+// statistics frames at 16², run into dir/raw/smoke.
+Result runSmokeMatrix(const fs::path& dir, const std::string& dataset, const std::string& sizes = "[16]") {
   fs::create_directories(dir);
   std::ofstream(dir / "smoke.json") << R"({"name": "smoke", "algorithms": ["vfray", "meray"], "datasets": [{"name": ")"
-                                    << dataset << R"(", "mesh": "builtin:cube-4-tet5"}], "sizes": [16], "repeat": 1,
-      "statisticsSizes": [16], "timeLimitSeconds": 120})";
+                                    << dataset << R"(", "mesh": "builtin:cube-4-tet5"}], "sizes": )" << sizes
+                                    << R"(, "repeat": 1, "statisticsSizes": [16], "timeLimitSeconds": 120})";
   return runShell(umvrBinary().string() + " matrix " + (dir / "smoke.json").string() + " --raw-dir " +
                   (dir / "raw").string() + " --manifest " + (dir / "none.json").string());
+}
+
+// The line of a markdown table that starts with `prefix` (empty when there is none).
+std::string tableLine(const std::string& table, const std::string& prefix) {
+  const std::size_t row = table.find(prefix);
+  return row == std::string::npos ? std::string() : table.substr(row, table.find('\n', row) - row);
+}
+
+// Every CPU probe of a raw result set to `seconds`: a test's own busy machine must not decide
+// which runs the tables mark host-slow (§).
+void setProbes(nlohmann::json& result, double seconds) {
+  for (const char* probe : {"probeSeconds", "probeSecondsAfter"})
+    for (auto& t : result["cpuChoice"][probe]) t = seconds;
 }
 
 // make_tables.py from dir/raw/smoke into dir/out.
@@ -449,9 +462,7 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsThatSharedTheirCpu) {
     nlohmann::json& wall = j["renderSeconds"]["all"];
     for (std::size_t i = 0; i < wall.size(); ++i)
       wall[i] = wallPerCpu * j["renderCpuSeconds"]["all"][i].get<double>() + (wallPerCpu > 1 ? 0.01 : 0.0);
-    // Nor may its probes mark a run § (host slow): they are set equal.
-    for (const char* probe : {"probeSeconds", "probeSecondsAfter"})
-      for (auto& t : j["cpuChoice"][probe]) t = 0.010;
+    setProbes(j, 0.010);
     std::ofstream(p) << j.dump(2);
   }
   const Result r = makeSmokeTables(dir);
@@ -459,9 +470,8 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsThatSharedTheirCpu) {
   const std::string table2 = readText(dir / "out" / "table2.md"), table3 = readText(dir / "out" / "table3.md");
   std::error_code ec;
   fs::remove_all(dir, ec);
-  const std::size_t row = table3.find("| cube | 16x16 | ");
-  ASSERT_NE(row, std::string::npos) << table3;
-  const std::string line = table3.substr(row, table3.find('\n', row) - row);
+  const std::string line = tableLine(table3, "| cube | 16x16 | ");
+  ASSERT_FALSE(line.empty()) << table3;
   EXPECT_EQ(line.find("‡"), line.rfind("‡")) << "only ME-Ray's cell: " << line;
   EXPECT_NE(line.find("%‡ |"), std::string::npos) << line;
   EXPECT_NE(table3.find("in 1 of the runs the median frame took more than 2% longer on the wall clock"),
@@ -479,11 +489,7 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredWhileTheHostWasSlow) {
   if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
   if (!fs::exists(umvrBinary())) GTEST_SKIP() << "umvr not built at " << umvrBinary();
   const fs::path dir = fs::temp_directory_path() / ("umvr-host-slow-tables-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  std::ofstream(dir / "smoke.json") << R"({"name": "smoke", "algorithms": ["vfray", "meray"], "datasets": [{"name":
-      "cube", "mesh": "builtin:cube-4-tet5"}], "sizes": [16, 32], "repeat": 1, "timeLimitSeconds": 120})";
-  const Result m = runShell(umvrBinary().string() + " matrix " + (dir / "smoke.json").string() + " --raw-dir " +
-                            (dir / "raw").string() + " --manifest " + (dir / "none.json").string());
+  const Result m = runSmokeMatrix(dir, "cube", "[16, 32]");
   ASSERT_EQ(m.status, 0) << m.output;
   // The test's own machine may drift: set every probe, then slow two of them down.
   for (const char* algorithm : {"vfray", "meray"})
@@ -495,8 +501,7 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredWhileTheHostWasSlow) {
       j["renderSeconds"]["median"] = j["renderCpuSeconds"]["median"];
       nlohmann::json& c = j["cpuChoice"];
       ASSERT_TRUE(c.contains("probeSecondsAfter")) << c.dump();
-      for (auto& t : c["probeSeconds"]) t = 0.010;
-      for (auto& t : c["probeSecondsAfter"]) t = 0.010;
+      setProbes(j, 0.010);
       if (std::string(algorithm) == "meray" && std::string(size) == "16") c["probeSecondsAfter"][0] = 0.020;
       if (std::string(algorithm) == "vfray" && std::string(size) == "32")
         for (auto& t : c["probeSeconds"]) t = 0.030;
@@ -507,9 +512,8 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredWhileTheHostWasSlow) {
   const std::string table3 = readText(dir / "out" / "table3.md"), claims = readText(dir / "out" / "CLAIMS.md");
   std::error_code ec;
   fs::remove_all(dir, ec);
-  const std::size_t row = table3.find("| cube | 16x16 | ");
-  ASSERT_NE(row, std::string::npos) << table3;
-  const std::string line = table3.substr(row, table3.find('\n', row) - row);
+  const std::string line = tableLine(table3, "| cube | 16x16 | ");
+  ASSERT_FALSE(line.empty()) << table3;
   EXPECT_EQ(line.find("§"), line.rfind("§")) << "only ME-Ray's cell: " << line;
   EXPECT_NE(line.find("%§ |"), std::string::npos) << line;
   EXPECT_NE(table3.find("in 2 of the 4 probed runs the CPU probe"), std::string::npos) << table3;
