@@ -28,19 +28,22 @@ const std::vector<AlgorithmEntry>& algorithms() {
   static const std::vector<AlgorithmEntry> table = {
       {"reference", "Reference", "brute force: every candidate cell clipped per ray in long double", makeReference},
 #if UMVR_HAVE_VFRAY
-      // 3: the face-creation histogram counted only in statistics frames, not timed ones (stop 13).
-      {"vfray", "VF-Ray", "visible-face driven ray casting (Ribeiro et al. 2007)", makeVfRay, 3},
+      // 3: the face-creation histogram counted only in statistics frames, not timed ones (stop 13);
+      // 4: visible faces cast in the shared screen order by default (stop 16, screen_order.h).
+      {"vfray", "VF-Ray", "visible-face driven ray casting (Ribeiro et al. 2007)", makeVfRay, 4},
 #endif
 #if UMVR_HAVE_BUNYK
       // 3: edge functions on vertices relative to the pixel, the exit test inline (stop 12);
-      // 4: a face's planes and cells in one record (stop 13).
-      {"bunyk", "Bunyk", "ray casting with precomputed faces (Bunyk, Kaufman, Silva 1997)", makeBunyk, 4},
+      // 4: a face's planes and cells in one record (stop 13); 5: pixels in the shared screen
+      // order (stop 16).
+      {"bunyk", "Bunyk", "ray casting with precomputed faces (Bunyk, Kaufman, Silva 1997)", makeBunyk, 5},
 #endif
 #if UMVR_HAVE_MERAY
-      {"meray", "ME-Ray", "memory-efficient ray casting (Pina et al. 2007)", makeMeRay, 3},
+      // 4 (and EME-Ray's): pixels in the shared screen order (stop 16).
+      {"meray", "ME-Ray", "memory-efficient ray casting (Pina et al. 2007)", makeMeRay, 4},
 #endif
 #if UMVR_HAVE_EMERAY
-      {"emeray", "EME-Ray", "ME-Ray without a face store (Pina et al. 2007)", makeEmeRay, 3},
+      {"emeray", "EME-Ray", "ME-Ray without a face store (Pina et al. 2007)", makeEmeRay, 4},
 #endif
 #if UMVR_HAVE_ZSWEEP
       // 2: units in blocks of six (stop 8); 3 (stop 11, above) also covers stop 12's rounding of

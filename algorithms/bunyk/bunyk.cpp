@@ -18,11 +18,12 @@
 //
 // Method: per frame, parameterise every face, project every visible boundary face (n·d < 0)
 // and record (depth, face) in the list of each pixel whose centre its projection contains
-// (closed test); sort each list by depth. For each pixel, for each entry beyond the last
-// boundary exit, walk cell to cell: the exit is the nearest intersection at or beyond the
-// current depth among the cell's other faces whose projection contains the pixel; hand the
-// segment to the shared integrator; across an interior exit continue in the neighbour,
-// after a boundary exit go on with the next entry beyond it.
+// (closed test); sort each list by depth. For each pixel (in the shared screen order,
+// screen_order.h), for each entry beyond the last boundary exit, walk cell to cell: the exit
+// is the nearest intersection at or beyond the current depth among the cell's other faces
+// whose projection contains the pixel; hand the segment to the shared integrator; across an
+// interior exit continue in the neighbour, after a boundary exit go on with the next entry
+// beyond it.
 //
 // Deviations from the paper (README.md has the measurements): triangular faces only (a hex
 // quad is split as ARCHITECTURE.md says, so a hex has 12 faces); the shared Integrator instead of
@@ -42,6 +43,7 @@
 
 #include "../common/cell_topology.h"
 #include "../common/parallel.h"
+#include "../common/screen_order.h"
 #include "bunyk_renderer.h"
 #include "bunyk_walk.h"
 
@@ -181,9 +183,12 @@ void BunykRenderer<Real>::render(const View& view, const Integrator& integrator,
 
   const BunykWalker<Real> walker(*mesh_, *topology_, fr, integrator, view.imageWidth, nearestOnly_);
   PerThread<FrameStats> perThread(threads());
-  stats.threads = parallelFor(view.imageHeight, share(), threads(), [&](int j, int t) {
+  // Bands of image rows one screen block high, each in the shared screen order: the unit of
+  // work handed to threads (and ranks) stays a whole-width strip, as the rows were.
+  const TileGrid bands(view.imageWidth, view.imageHeight, view.imageWidth, kScreenBlock);
+  stats.threads = parallelTiles(bands, share(), threads(), [&](const PixelRange& band, int t) {
     FrameStats& s = perThread[std::size_t(t)];
-    for (int i = 0; i < view.imageWidth; ++i) image.set(i, j, walker.trace(i, j, s));
+    forEachPixelInScreenOrder(band, [&](int i, int j) { image.set(i, j, walker.trace(i, j, s)); });
   });
   for (std::size_t t = 0; t < perThread.size(); ++t) stats.add(perThread[t]);
   stats.extra["boundaryFaces"] = double(topology_->boundaryFaces);

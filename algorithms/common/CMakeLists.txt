@@ -1,5 +1,5 @@
 add_library(umvr_common STATIC
-  cell_topology.h error.h face_params.h fast_exp.h parallel.h vec.h
+  cell_topology.h error.h face_params.h fast_exp.h parallel.h screen_order.h vec.h
   cell_split.cpp hard_scenes.cpp image.cpp irregular_scenes.cpp integrator.cpp memory.cpp mesh.cpp mesh_info.cpp options.cpp orientation.cpp predicates.cpp coverage.cpp
   stats.cpp synthetic.cpp transfer_function.cpp paraview_tf.cpp use_set.cpp view.cpp orbit.cpp
   atomic_file.cpp diagnostics.cpp mesh_io.cpp mesh_io_off.cpp mesh_io_vtk.cpp mesh_io_tetgen.cpp mesh_io_plot3d.cpp text_reader.cpp

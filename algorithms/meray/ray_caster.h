@@ -17,9 +17,9 @@
 // safe for concurrent calls; the entry lists use store 0.
 //
 // Per frame: project the vertices ("viewVertices", 24 B/vertex), build the per-pixel entry
-// lists (entry_lists.h), then for each pixel and each entry in depth order walk the cells: the
-// exit is the cell's other triangle that holds the pixel's perturbed point with
-// triangleHit == +1 (a tet has exactly one; a hex that is not convex may have two, and the
+// lists (entry_lists.h), then for each pixel (in the shared screen order, screen_order.h) and
+// each entry in depth order walk the cells: the exit is the cell's other triangle that holds
+// the pixel's perturbed point with triangleHit == +1 (a tet has exactly one; a hex that is not convex may have two, and the
 // exit is the nearest beyond the entry depth), the
 // segment's depth and scalar come from the exit face's parameters, the integrator takes it,
 // and the walk moves to neighbours[...]. After a boundary exit the walk goes on with the
@@ -37,6 +37,7 @@
 #include "../common/options.h"
 #include "../common/parallel.h"
 #include "../common/renderer.h"
+#include "../common/screen_order.h"
 #include "../common/tet_exit.h"
 #include "cell_adjacency.h"
 #include "discard_resize.h"
@@ -127,18 +128,17 @@ class RayCaster final : public Renderer {
     stats.threads = parallelTiles(grid, share(), threadCount, [&](const PixelRange& tile, int t) {
       FrameStats& ts = perThread[std::size_t(t)];
       FaceStore& store = *stores_[shared ? 0 : std::size_t(t)];
-      for (int j = tile.j0; j <= tile.j1; ++j)
-        for (int i = tile.i0; i <= tile.i1; ++i) {
-          const std::size_t pixel = std::size_t(j) * width + i;
-          const PixelEntry* b = entries + offsets[pixel];
-          const PixelEntry* e = entries + offsets[pixel + 1];
-          if (b == e) continue;
-          ++ts.rays;
-          Rgba px;
-          if (!traceRay<kFaces>(Camera::pixelCenter(i, j), b, e, stepLimit, integrator, store, px, ts))
-            ++ts.unresolvedPixels;
-          image.set(i, j, px);
-        }
+      forEachPixelInScreenOrder(tile, [&](int i, int j) {
+        const std::size_t pixel = std::size_t(j) * width + i;
+        const PixelEntry* b = entries + offsets[pixel];
+        const PixelEntry* e = entries + offsets[pixel + 1];
+        if (b == e) return;
+        ++ts.rays;
+        Rgba px;
+        if (!traceRay<kFaces>(Camera::pixelCenter(i, j), b, e, stepLimit, integrator, store, px, ts))
+          ++ts.unresolvedPixels;
+        image.set(i, j, px);
+      });
     });
     for (std::size_t t = 0; t < perThread.size(); ++t) stats.add(perThread[t]);
     std::uint64_t storePeakBytes = 0;

@@ -20,8 +20,9 @@
 //                     cell across each face
 //   per frame (render)
 //     viewVertices    view-space (u, v, z) of every vertex    24 B [12 B] per vertex
-//     visibleFaces    front-facing boundary triangles with    16 B [8 B] per boundary triangle
-//                     their nearest-vertex depth, sorted
+//     visibleFaces    front-facing boundary triangles with    16 B [12 B] per boundary triangle
+//                     their nearest-vertex depth and screen
+//                     key, sorted
 //     pixelPieces     the pieces of the pixels entered more   48 B [40 B] per piece; empty on
 //                     than once (re-entry), kept until they   a convex mesh, no cost per pixel
 //                     are sorted at the end of the tile
@@ -39,7 +40,8 @@
 // 11.0 MB; per structure in README.md.
 //
 // Method, per frame: project the vertices; keep the boundary triangles that face the viewer
-// (clockwise in view space) and sort them by their nearest vertex depth; for each one, for
+// (clockwise in view space) and sort them in the screen order of their centroids (or, with
+// faceOrder=depth, the paper's, by their nearest vertex depth); for each one, for
 // every pixel centre of its projected box that it covers (the shared perturbed predicate,
 // the same decision as triangleHit(...) == -1, so every pixel centre inside the boundary's
 // silhouette is covered exactly once per entry), walk the ray from the face to the boundary
@@ -69,6 +71,11 @@
 //   - The pieces of a re-entered pixel are composited in depth order as above; the paper
 //     composites in visible-face order, which is only right when visible faces do not overlap
 //     in depth.
+//   - So the visible faces need not come in depth order, and by default they are cast in the
+//     shared screen order (screen_order.h) of their centroids: consecutive visible faces are
+//     then neighbours and their rays find the same cells still in the caches. The same image,
+//     faces created and memory as the paper's depth order (faceOrder=depth; tested), less time
+//     where a visible face covers few pixels (README.md, "Order of the visible faces").
 //   - The boundary triangle list is cached in prepare (found with the Use_Sets: a face is on
 //     the boundary when no other cell holds it); the paper does not say how it finds it.
 //   - A face slot is valid when the record it indexes names it back (sparse-set check), so
@@ -79,7 +86,7 @@
 //     --option precision=float).
 //   - Threads (the paper's VF-Ray is sequential; its stated next step is a parallel one):
 //     with --threads N the image is cut into screen tiles that own their pixels. Each tile
-//     casts, in the shared sorted order, the visible faces overlapping it, clipped to its
+//     casts, in the one sorted order, the visible faces overlapping it, clipped to its
 //     pixels, with the thread's own computedFaces and pixelPieces (a "lane"); faceSlots is
 //     shared (a slot another thread overwrote fails the owner check and the face is created
 //     again). Handing whole visible faces to threads instead would let two threads write one
@@ -95,6 +102,7 @@
 #include "../common/coverage.h"
 #include "../common/face_params.h"
 #include "../common/parallel.h"
+#include "../common/screen_order.h"
 #include "../common/use_set.h"
 #include "vfray_structures.h"
 #include "vfray_walk.h"
@@ -117,7 +125,8 @@ Rgba over(const Rgba& front, const Rgba& back) {
 template <class Real>
 class VfRay final : public Renderer {
  public:
-  VfRay(bool neighbours, std::size_t keptFaces) : useNeighbours_(neighbours), keptFaces_(keptFaces) {}
+  VfRay(bool neighbours, std::size_t keptFaces, FaceOrder order)
+      : useNeighbours_(neighbours), keptFaces_(keptFaces), faceOrder_(order) {}
 
   std::string_view name() const override { return "vfray"; }
   Capabilities capabilities() const override { return {true, true, true, true}; }
@@ -197,6 +206,7 @@ class VfRay final : public Renderer {
 
   bool useNeighbours_;
   std::size_t keptFaces_;  // keepFaces: the ring's capacity in faces; 0: the paper's store
+  FaceOrder faceOrder_;
   const Mesh* mesh_ = nullptr;
   std::unique_ptr<Persistent> persistent_;
   std::unique_ptr<Frame> frame_;
@@ -249,11 +259,13 @@ void VfRay<Real>::collectVisibleFaces() {
     const Tri t = cellTriangle(mesh, key / faces, int(key % faces));
     // Outward and clockwise in view space: n·d < 0, facing the viewer.
     if (orient2dSign(point(t[0]), point(t[1]), point(t[2])) >= 0) continue;
-    fr.visibleFaces.v.push_back({std::min({vv[t[0]].z, vv[t[1]].z, vv[t[2]].z}), key});
+    const double u = (double(vv[t[0]].u) + double(vv[t[1]].u) + double(vv[t[2]].u)) / 3;
+    const double v = (double(vv[t[0]].v) + double(vv[t[1]].v) + double(vv[t[2]].v)) / 3;
+    const int i = int(std::clamp(std::floor(u), 0.0, double(width_ - 1)));
+    const int j = int(std::clamp(std::floor(v), 0.0, double(height_ - 1)));
+    fr.visibleFaces.v.push_back({std::min({vv[t[0]].z, vv[t[1]].z, vv[t[2]].z}), key, screenOrderKey(i, j, width_)});
   }
-  std::sort(fr.visibleFaces.v.begin(), fr.visibleFaces.v.end(), [](const auto& a, const auto& b) {
-    return a.depth < b.depth || (a.depth == b.depth && a.key < b.key);
-  });
+  sortVisibleFaces(fr.visibleFaces.v, faceOrder_);
 }
 
 // The projected triangle of a visible face and its box of pixel centres within `clip`; false
@@ -355,7 +367,7 @@ void VfRay<Real>::compositeReentered(Lane& lane, Image& image, const PassCounter
 }
 
 // One tile: count the entries of its pixels, cast every visible face overlapping it in the
-// shared depth order (a pixel entered once takes its piece at once, the pieces of one
+// frame's order (a pixel entered once takes its piece at once, the pieces of one
 // entered more than once are stored), then composite the stored pieces in depth order.
 // `alone`: the only thread, so the frame's peak can be noted at each growth of the store.
 template <class Real>
@@ -523,8 +535,12 @@ std::unique_ptr<Renderer> makeVfRay(Options& options) {
   // keepFaces=KIB: computedFaces as a ring of that many KiB kept for the whole frame (at least
   // 1 KiB: a hex's 12 faces must fit at once); 0 is the paper's store.
   const std::size_t keepBytes = std::size_t(options.takeInt("keepFaces", 0, 0, 1 << 20)) * 1024;
-  if (precision == "float") return std::make_unique<VfRay<float>>(neighbours, keepBytes / sizeof(ComputedFace<float>));
-  return std::make_unique<VfRay<double>>(neighbours, keepBytes / sizeof(ComputedFace<double>));
+  // faceOrder=depth: the paper's (nearest vertex first); screen: screen_order.h.
+  const FaceOrder order = options.take("faceOrder", "screen", {"screen", "depth"}) == "depth" ? FaceOrder::Depth
+                                                                                           : FaceOrder::Screen;
+  if (precision == "float")
+    return std::make_unique<VfRay<float>>(neighbours, keepBytes / sizeof(ComputedFace<float>), order);
+  return std::make_unique<VfRay<double>>(neighbours, keepBytes / sizeof(ComputedFace<double>), order);
 }
 
 }  // namespace umvr

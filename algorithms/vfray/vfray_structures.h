@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory_resource>
+#include <tuple>
 #include <vector>
 
 #include "../common/face_params.h"
@@ -43,12 +44,36 @@ struct StoredPiece {
   Rgba rgba;
 };
 
-// Visible boundary face with its sort key (the depth of its nearest vertex).
+// Visible boundary face with its two sort keys: the depth of its nearest vertex (the paper's
+// order, faceOrder=depth) and the screen-order key of the pixel under its centroid (the
+// default, screen_order.h). 16 B in the double build, as with the depth alone (padding); 12 B
+// in the float build (8 B with the depth alone).
 template <class Real>
 struct VisibleFace {
   Real depth;
-  std::uint32_t key;  // cell · facesPerCell + local face
+  std::uint32_t key;     // cell · facesPerCell + local face
+  std::uint32_t screen;  // screenOrderKey of the centroid's pixel, clamped to the image
 };
+
+// The order the visible faces are cast in (option faceOrder). It decides which cells and faces
+// are still in the caches when a visible face starts, never the image (a pixel's pieces are
+// composited in depth order whatever the order) nor the memory (computedFaces holds one visible
+// face's faces, pixelPieces every re-entered pixel's pieces of the tile).
+enum class FaceOrder { Screen, Depth };
+
+// Sort by the order's key; ties broken by the face's key, so that the order (and every
+// counter) is the same on every run.
+template <class Real>
+void sortVisibleFaces(std::pmr::vector<VisibleFace<Real>>& faces, FaceOrder order) {
+  if (order == FaceOrder::Depth) {
+    std::sort(faces.begin(), faces.end(),
+              [](const auto& a, const auto& b) { return std::tie(a.depth, a.key) < std::tie(b.depth, b.key); });
+  } else {
+    std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) {
+      return std::tie(a.screen, a.depth, a.key) < std::tie(b.screen, b.depth, b.key);
+    });
+  }
+}
 
 // Counters the inner loops bump; copied into FrameStats once per frame.
 struct WalkCounters {

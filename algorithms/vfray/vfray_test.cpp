@@ -173,6 +173,63 @@ TEST(VfRay, FaceOptionsGiveTheSameImage) {
   }
 }
 
+// The two orders of the visible faces sort by their own keys, ties by the face.
+TEST(VfRay, VisibleFacesSortByTheChosenOrder) {
+  std::pmr::vector<vfray::VisibleFace<double>> faces;
+  faces.push_back({3.0, 7, 1});
+  faces.push_back({1.0, 5, 9});
+  faces.push_back({2.0, 4, 1});
+  faces.push_back({1.0, 2, 9});
+  auto keys = [&] {
+    std::vector<std::uint32_t> k;
+    for (const auto& f : faces) k.push_back(f.key);
+    return k;
+  };
+  vfray::sortVisibleFaces(faces, vfray::FaceOrder::Depth);
+  EXPECT_EQ(keys(), (std::vector<std::uint32_t>{2, 5, 4, 7}));
+  vfray::sortVisibleFaces(faces, vfray::FaceOrder::Screen);  // screen key, then depth, then key
+  EXPECT_EQ(keys(), (std::vector<std::uint32_t>{4, 7, 2, 5}));
+}
+
+// The paper's depth order and the default screen order cast the same rays through the same
+// faces: the same image bit for bit, the same faces created (one thread; with two, a slot
+// taken over by the other thread is created again as the schedule decides) and the same
+// memory, on every hard scene and the out-of-order one (whose pixels need the deferral).
+TEST(VfRay, FaceOrderChangesNeitherImageNorFacesNorMemory) {
+  std::vector<HardScene> scenes = hardScenes(33);
+  scenes.push_back(outOfOrderScene());
+  for (const HardScene& scene : scenes) {
+    const Integrator integrator(IntegratorKind::Exact, scene.tf);
+    for (const int threads : {1, 2}) {
+      Image images[2] = {Image(scene.view.imageWidth, scene.view.imageHeight),
+                         Image(scene.view.imageWidth, scene.view.imageHeight)};
+      FrameStats stats[2];
+      std::uint64_t peak[2];
+      const char* orders[2] = {"faceOrder=screen", "faceOrder=depth"};
+      for (int k = 0; k < 2; ++k) {
+        CountingResource memory;
+        auto r = makeWith({orders[k]});
+        r->setThreads(threads);
+        r->prepare(scene.mesh, memory);
+        r->render(scene.view, integrator, images[k], stats[k]);
+        peak[k] = r->memory().peakTotalBytes;
+        // With two threads the report's peak is the lanes' peaks summed, an upper bound of
+        // what the lanes held at one moment, which the schedule decides.
+        if (threads == 1) expectMemoryAgrees(*r, memory, scene.name + " " + orders[k]);
+      }
+      const std::string what = scene.name + " threads=" + std::to_string(threads);
+      EXPECT_EQ(maxAbsDifference(images[0], images[1]), 0.0) << what;
+      EXPECT_EQ(stats[0].rays, stats[1].rays) << what;
+      EXPECT_EQ(stats[0].cellSteps, stats[1].cellSteps) << what;
+      EXPECT_EQ(stats[0].unresolvedPixels, 0u) << what;
+      if (threads == 1) {
+        EXPECT_EQ(stats[0].facesCreated, stats[1].facesCreated) << what;
+        EXPECT_EQ(peak[0], peak[1]) << what;
+      }
+    }
+  }
+}
+
 // A ring smaller than one visible face's set still gives the image (faces are created again
 // after eviction) and creates more faces than a ring that holds them all.
 TEST(VfRay, SmallFaceRingCreatesFacesAgain) {
@@ -375,7 +432,8 @@ TEST(VfRay, OptionsAreChecked) {
   EXPECT_THROW(makeWith({"keepFaces=-1"}), InputError);
   EXPECT_THROW(makeWith({"keepFaces=lots"}), InputError);
   EXPECT_THROW(makeWith({"keepFaces=1048577"}), InputError);
-  EXPECT_NO_THROW(makeWith({"precision=float", "neighbours=1", "keepFaces=8"}));
+  EXPECT_THROW(makeWith({"faceOrder=random"}), InputError);
+  EXPECT_NO_THROW(makeWith({"precision=float", "neighbours=1", "keepFaces=8", "faceOrder=depth"}));
   auto r = makeWith({});
   EXPECT_EQ(r->name(), "vfray");
   EXPECT_TRUE(r->capabilities().hexes);
