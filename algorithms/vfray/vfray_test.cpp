@@ -39,8 +39,9 @@ HardScene sceneOf(std::string name, Mesh mesh, Vec3 dir, int size) {
   return {name, "hand-made", std::move(mesh), v, std::move(tf), false};
 }
 
-// Disjoint tets along the view (+z) whose visible faces, sorted by nearest vertex depth, do
-// not arrive in depth order at every pixel: A [0,1] and B [2,3] are small and flat-fronted,
+// Disjoint tets along the view (+z) whose visible faces, sorted by nearest vertex depth (the
+// paper's order; the screen order mixes them otherwise), do not arrive in depth order at every
+// pixel: A [0,1] and B [2,3] are small and flat-fronted,
 // C's front face is tilted so that its nearest vertex (depth 1.5) is ahead of B although C
 // is behind B (~4.6) where they overlap: B arrives last, in the gap between A and C. D
 // lies in front of C's far part but is sorted after C: it is composited in front.
@@ -97,15 +98,17 @@ TEST(VfRay, FloatPrecisionWithinMeasuredBound) {
 
 TEST(VfRay, OutOfOrderPiecesAreCompositedInDepthOrder) {
   const HardScene scene = outOfOrderScene();
-  for (const char* precision : {"precision=double", "precision=float"}) {
-    CountingResource memory;
-    auto vf = makeWith({precision});
-    const Agreement a = compareWithReference(*vf, memory, scene, IntegratorKind::Exact);
-    EXPECT_GT(a.stats.extra.at("deferredPixels"), 0) << precision;
-    EXPECT_GT(a.stats.extra.at("deferredPieces"), a.stats.extra.at("deferredPixels")) << precision;
-    EXPECT_LE(a.maxAbsDiff, std::string(precision) == "precision=float" ? kFloatBound : 1e-6) << precision;
-    EXPECT_EQ(a.stats.unresolvedPixels, 0u);
-  }
+  for (const char* order : {"faceOrder=depth", "faceOrder=screen"})
+    for (const char* precision : {"precision=double", "precision=float"}) {
+      const std::string what = std::string(order) + " " + precision;
+      CountingResource memory;
+      auto vf = makeWith({order, precision});
+      const Agreement a = compareWithReference(*vf, memory, scene, IntegratorKind::Exact);
+      EXPECT_GT(a.stats.extra.at("deferredPixels"), 0) << what;
+      EXPECT_GT(a.stats.extra.at("deferredPieces"), a.stats.extra.at("deferredPixels")) << what;
+      EXPECT_LE(a.maxAbsDiff, std::string(precision) == "precision=float" ? kFloatBound : 1e-6) << what;
+      EXPECT_EQ(a.stats.unresolvedPixels, 0u) << what;
+    }
 }
 
 void expectMemoryAgrees(const Renderer& r, const CountingResource& memory, const std::string& what);
