@@ -19,9 +19,9 @@
 // Per frame: project the vertices ("viewVertices", 24 B/vertex), build the per-pixel entry
 // lists (entry_lists.h), then for each pixel (in the shared screen order, screen_order.h) and
 // each entry in depth order walk the cells: the exit is the cell's other triangle that holds
-// the pixel's perturbed point with triangleHit == +1 (a tet has exactly one; a hex that is not convex may have two, and the
-// exit is the nearest beyond the entry depth), the
-// segment's depth and scalar come from the exit face's parameters, the integrator takes it,
+// the pixel's perturbed point with triangleHit == +1 (a tet has exactly one; a hex that is not
+// convex may have two, and the exit is the nearest beyond the entry depth), the segment's depth
+// and scalar come from the exit face's parameters, the integrator takes it,
 // and the walk moves to neighbours[...]. After a boundary exit the walk goes on with the
 // pixel's next entry (every entry is walked). A ray that finds no exit or exceeds
 // 2·cells + 64 steps is counted in unresolvedPixels and never loops.

@@ -261,8 +261,10 @@ void VfRay<Real>::collectVisibleFaces() {
     if (orient2dSign(point(t[0]), point(t[1]), point(t[2])) >= 0) continue;
     const double u = (double(vv[t[0]].u) + double(vv[t[1]].u) + double(vv[t[2]].u)) / 3;
     const double v = (double(vv[t[0]].v) + double(vv[t[1]].v) + double(vv[t[2]].v)) / 3;
-    const int i = int(std::clamp(std::floor(u), 0.0, double(width_ - 1)));
-    const int j = int(std::clamp(std::floor(v), 0.0, double(height_ - 1)));
+    // The pixel under the centroid, clamped to the image (written so that a NaN gives 0: no
+    // conversion of NaN to int).
+    const int i = u > 0 ? int(std::min(std::floor(u), double(width_ - 1))) : 0;
+    const int j = v > 0 ? int(std::min(std::floor(v), double(height_ - 1))) : 0;
     fr.visibleFaces.v.push_back({std::min({vv[t[0]].z, vv[t[1]].z, vv[t[2]].z}), key, screenOrderKey(i, j, width_)});
   }
   sortVisibleFaces(fr.visibleFaces.v, faceOrder_);
