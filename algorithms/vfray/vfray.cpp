@@ -33,8 +33,10 @@
 //   per visible face
 //     computedFaces   face planes (depth, scalar) + the cell  56 B [32 B] per face created,
 //                     across + owning slot; cleared (size 0)  capacity = the largest set
-//                     after every visible face; with --option keepFaces=KIB a ring of
-//                     that size kept for the whole frame instead (per frame, not grown)
+//                     after every visible face; with --option faceStore=recycle not
+//                     emptied: full, it overwrites its oldest record, grown by the same
+//                     rule (never more bytes); with --option keepFaces=KIB a ring of that
+//                     size kept for the whole frame instead (per frame, not grown)
 // The mesh (points, scalars, cells) is the harness's input and is not counted here. On the
 // Blunt Fin (187,395 tets, 512², double): persistent 6.2 MB = 33.2 B/tet, peak of the sum
 // 11.0 MB; per structure in README.md.
@@ -100,6 +102,7 @@
 
 #include "../common/cell_topology.h"
 #include "../common/coverage.h"
+#include "../common/error.h"
 #include "../common/face_params.h"
 #include "../common/parallel.h"
 #include "../common/screen_order.h"
@@ -125,8 +128,8 @@ Rgba over(const Rgba& front, const Rgba& back) {
 template <class Real>
 class VfRay final : public Renderer {
  public:
-  VfRay(bool neighbours, std::size_t keptFaces, FaceOrder order)
-      : useNeighbours_(neighbours), keptFaces_(keptFaces), faceOrder_(order) {}
+  VfRay(bool neighbours, StorePolicy store, std::size_t keptFaces, FaceOrder order)
+      : useNeighbours_(neighbours), storePolicy_(store), keptFaces_(keptFaces), faceOrder_(order) {}
 
   std::string_view name() const override { return "vfray"; }
   Capabilities capabilities() const override { return {true, true, true, true}; }
@@ -205,7 +208,8 @@ class VfRay final : public Renderer {
   void notePeakTotal(std::uint64_t extra = 0) { peakTotalBytes_ = std::max(peakTotalBytes_, heldBytes() + extra); }
 
   bool useNeighbours_;
-  std::size_t keptFaces_;  // keepFaces: the ring's capacity in faces; 0: the paper's store
+  StorePolicy storePolicy_;
+  std::size_t keptFaces_;  // StorePolicy::Ring (keepFaces): the ring's capacity in faces
   FaceOrder faceOrder_;
   const Mesh* mesh_ = nullptr;
   std::unique_ptr<Persistent> persistent_;
@@ -427,6 +431,7 @@ void VfRay<Real>::render(const View& view, const Integrator& integrator, Image& 
     // The histogram's counters cost a timed frame a reset and a scattered increment per
     // creation (on SPX 2 % of its instructions and 20 % of its LL misses): statistics frames only.
     if (statistics()) lane.creationCounts.assignExact(slots, 0);
+    lane.computedFaces.policy = storePolicy_;
     lane.computedFaces.ring = keptFaces_;
     lane.computedFaces.startFrame();
   }
@@ -518,7 +523,7 @@ MemoryReport VfRay<Real>::memory() const {
     MemoryReport mine;
     std::swap(mine.entries, r.entries);
     add("pixelPieces", Lifetime::PerFrame, lane->pixelPieces);
-    add("computedFaces", keptFaces_ ? Lifetime::PerFrame : Lifetime::PerVisibleFace, lane->computedFaces.faces);
+    add("computedFaces", storePolicy_ != StorePolicy::Paper ? Lifetime::PerFrame : Lifetime::PerVisibleFace, lane->computedFaces.faces);
     add("creationCounts", Lifetime::PerFrame, lane->creationCounts);
     r.entries.back().account = Account::Statistics;
     std::swap(mine.entries, r.entries);
@@ -535,14 +540,19 @@ std::unique_ptr<Renderer> makeVfRay(Options& options) {
   const std::string precision = options.take("precision", "double", {"double", "float"});
   const bool neighbours = options.takeBool("neighbours", false);
   // keepFaces=KIB: computedFaces as a ring of that many KiB kept for the whole frame (at least
-  // 1 KiB: a hex's 12 faces must fit at once); 0 is the paper's store.
+  // 1 KiB: a hex's 12 faces must fit at once); 0: the store policy of faceStore.
   const std::size_t keepBytes = std::size_t(options.takeInt("keepFaces", 0, 0, 1 << 20)) * 1024;
+  // faceStore=paper: emptied for every visible face; recycle: the same buffer kept (vfray_structures.h).
+  const std::string store = options.take("faceStore", "paper", {"paper", "recycle"});
+  if (keepBytes > 0 && store == "recycle")
+    throw InputError("--option keepFaces and --option faceStore=recycle: give one store policy, not both");
+  const StorePolicy policy = keepBytes > 0 ? StorePolicy::Ring : store == "recycle" ? StorePolicy::Recycle : StorePolicy::Paper;
   // faceOrder=depth: the paper's (nearest vertex first); screen: screen_order.h.
   const FaceOrder order = options.take("faceOrder", "screen", {"screen", "depth"}) == "depth" ? FaceOrder::Depth
                                                                                            : FaceOrder::Screen;
   if (precision == "float")
-    return std::make_unique<VfRay<float>>(neighbours, keepBytes / sizeof(ComputedFace<float>), order);
-  return std::make_unique<VfRay<double>>(neighbours, keepBytes / sizeof(ComputedFace<double>), order);
+    return std::make_unique<VfRay<float>>(neighbours, policy, keepBytes / sizeof(ComputedFace<float>), order);
+  return std::make_unique<VfRay<double>>(neighbours, policy, keepBytes / sizeof(ComputedFace<double>), order);
 }
 
 }  // namespace umvr

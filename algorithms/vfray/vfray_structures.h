@@ -127,40 +127,65 @@ struct TrackedVector {
   }
 };
 
-// computedFaces and its reuse policy. The paper's (ring = 0): emptied when the next visible
-// face starts and grown to the largest set one visible face needs. With --option keepFaces: a
-// ring of fixed capacity kept for the whole frame, so that a face crossed again by a later
-// visible face is not created again; when full, the oldest record is overwritten and the
-// slot that named it fails the owner check from then on.
+// How computedFaces is reused between visible faces (option faceStore, keepFaces).
+//   Paper    the paper's: emptied when the next visible face starts, grown to the largest set
+//            one visible face needs.
+//   Recycle  the same buffer, grown by the same rule (when one visible face creates more faces
+//            than it holds), so never bigger; but not emptied: once full, a new face overwrites
+//            the oldest record, and a face a later visible face crosses again is found still
+//            there. Records created for the current visible face are never overwritten.
+//   Ring     --option keepFaces: a ring of fixed capacity kept for the whole frame; when full,
+//            the oldest record is overwritten, even one of the current visible face.
+// In every policy a slot that named an overwritten record fails the owner check from then on,
+// and the face is created again, with the same bits.
+enum class StorePolicy { Paper, Recycle, Ring };
+
 template <class Real>
 struct FaceStore {
   using Face = ComputedFace<Real>;
   explicit FaceStore(std::pmr::memory_resource* resource) : faces(resource) {}
   TrackedVector<Face> faces;
-  std::size_t ring = 0;  // 0: the paper's store; otherwise its fixed capacity in faces
-  std::size_t next = 0;  // once the ring is full: the record the next face overwrites
+  StorePolicy policy = StorePolicy::Paper;
+  std::size_t ring = 0;     // Ring: the fixed capacity in faces
+  std::size_t next = 0;     // Ring, Recycle: the record the next face overwrites (size(): append)
+  std::size_t current = 0;  // Recycle: faces created for the current visible face
 
   // Empty, with the capacity the policy starts a frame with.
   void startFrame() {
-    if (ring > 0) faces.reserveExact(ring);
+    if (policy == StorePolicy::Ring) faces.reserveExact(ring);
     else if (faces.v.capacity() == 0) faces.grow(256);
     faces.v.clear();
     next = 0;
   }
   void startVisibleFace() {
-    if (ring == 0) faces.v.clear();
+    if (policy == StorePolicy::Paper) faces.v.clear();
+    current = 0;
   }
-  // Store f; its index stays valid until `ring` more faces are added (forever in the paper's
-  // store, until the visible face ends).
+  // Store f; its index stays valid until the visible face ends (Paper, Recycle; in Recycle
+  // perhaps longer) or until `ring` more faces are added (Ring).
   std::uint32_t add(const Face& f) {
-    if (ring == 0 || faces.v.size() < ring) {
-      if (faces.v.size() == faces.v.capacity()) faces.grow(faces.v.size() + 1);
-      faces.v.push_back(f);
-      return std::uint32_t(faces.v.size() - 1);
+    auto& v = faces.v;
+    std::size_t at = v.size();  // append, unless the policy overwrites a record
+    if (policy == StorePolicy::Recycle) {
+      // The current visible face's records are the `current` ones before `next` (cyclically):
+      // overwrite the one at `next` unless all are the current face's; wrap once the buffer is
+      // full, append while it has room at the end.
+      if (++current <= v.size()) {
+        if (next == v.size() && v.size() == v.capacity()) next = 0;
+        if (next < v.size()) at = next++;
+      }
+    } else if (policy == StorePolicy::Ring && v.size() >= ring) {
+      at = next;
+      next = next + 1 == ring ? 0 : next + 1;
     }
-    const std::size_t at = next;
-    next = next + 1 == ring ? 0 : next + 1;
-    faces.v[at] = f;
+    if (at < v.size()) {
+      v[at] = f;
+      return std::uint32_t(at);
+    }
+    // One append site for every policy (two, and GCC stops inlining push_back).
+    if (v.size() == v.capacity()) faces.grow(v.size() + 1);
+    v.push_back(f);
+    if (policy == StorePolicy::Recycle) next = v.size();
     return std::uint32_t(at);
   }
 };

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory_resource>
 #include <set>
 
 #include "../common/cell_topology.h"
@@ -133,7 +134,9 @@ TEST(VfRay, FaceOptionsGiveTheSameImage) {
     FrameStats s0;
     const Image i0 = renderWith({}, 1, s0, plain, m0);
     EXPECT_EQ(plain->memory().find("neighbours"), nullptr);
-    for (const auto& opts : {std::vector<std::string>{"neighbours=1"}, {"keepFaces=1"}, {"keepFaces=1024"}})
+    const MemoryReport plainReport = plain->memory();
+    for (const auto& opts :
+         {std::vector<std::string>{"neighbours=1"}, {"keepFaces=1"}, {"keepFaces=1024"}, {"faceStore=recycle"}})
       for (const int threads : {1, 2}) {
         const std::string what = scene.name + " " + opts[0] + " threads=" + std::to_string(threads);
         CountingResource m1;
@@ -151,6 +154,18 @@ TEST(VfRay, FaceOptionsGiveTheSameImage) {
           const MemoryEntry* n = report.find("neighbours");
           ASSERT_NE(n, nullptr);
           EXPECT_EQ(n->currentBytes, scene.mesh.cellCount() * trianglesPerCell(scene.mesh.cellType) * 4);
+          continue;
+        }
+        if (opts[0] == "faceStore=recycle") {
+          // The paper's buffer, grown by the paper's rule from fewer creations: never more bytes.
+          const MemoryEntry* faces = report.find("computedFaces");
+          ASSERT_NE(faces, nullptr);
+          EXPECT_EQ(faces->lifetime, Lifetime::PerFrame) << what;
+          if (threads == 1) {
+            EXPECT_LE(s1.facesCreated, s0.facesCreated) << what;
+            EXPECT_LE(faces->peakBytes, plainReport.find("computedFaces")->peakBytes) << what;
+            EXPECT_LE(report.peakTotalBytes, plainReport.peakTotalBytes) << what;
+          }
           continue;
         }
         // The ring is allocated once, at most its budget, for the whole frame.
@@ -285,14 +300,16 @@ TEST(VfRay, MemoryReportMatchesCountingResource) {
       scenes.push_back(std::move(s));
   scenes.push_back(outOfOrderScene());
   for (const HardScene& scene : scenes)
-    for (const auto& opts : {std::vector<std::string>{}, {"neighbours=1"}, {"precision=float"}, {"keepFaces=1"}}) {
+    for (const auto& opts :
+         {std::vector<std::string>{}, {"neighbours=1"}, {"precision=float"}, {"keepFaces=1"}, {"faceStore=recycle"}}) {
       CountingResource memory;
       auto vf = makeWith(opts);
       compareWithReference(*vf, memory, scene, IntegratorKind::Exact);
       expectMemoryAgrees(*vf, memory, scene.name + (opts.empty() ? "" : " " + opts[0]));
       const MemoryReport report = vf->memory();
       ASSERT_NE(report.find("computedFaces"), nullptr);
-      EXPECT_EQ(report.find("computedFaces")->lifetime, opts == std::vector<std::string>{"keepFaces=1"} ? Lifetime::PerFrame : Lifetime::PerVisibleFace);
+      const bool kept = !opts.empty() && (opts[0] == "keepFaces=1" || opts[0] == "faceStore=recycle");
+      EXPECT_EQ(report.find("computedFaces")->lifetime, kept ? Lifetime::PerFrame : Lifetime::PerVisibleFace);
       EXPECT_EQ(report.find("faceSlots")->currentBytes, scene.mesh.cellCount() * trianglesPerCell(scene.mesh.cellType) * 4);
     }
 }
@@ -428,6 +445,39 @@ TEST(VfRay, MemoryGrowsWithTheImageOnlyByReentry) {
   EXPECT_GT(pieces, piecesSmall);
 }
 
+// faceStore=recycle on random visible faces: no record created for the current visible face
+// is overwritten before it ends, every index returned is inside the store, and the buffer
+// grows exactly when, and to what, the paper's store grows for the same creations.
+TEST(VfRay, RecycledStoreKeepsTheCurrentFacesAndThePapersSize) {
+  std::pmr::monotonic_buffer_resource pool;
+  vfray::FaceStore<double> paper(&pool), recycle(&pool);
+  recycle.policy = vfray::StorePolicy::Recycle;
+  paper.startFrame();
+  recycle.startFrame();
+  std::uint32_t seed = 12345;
+  auto random = [&](std::uint32_t n) { return ((seed = seed * 1664525u + 1013904223u) >> 8) % n; };
+  std::uint32_t owner = 0;
+  for (int face = 0; face < 3000; ++face) {
+    paper.startVisibleFace();
+    recycle.startVisibleFace();
+    // Mostly small sets, now and then one larger than the store so far.
+    const std::uint32_t n = random(20) == 0 ? 100 + random(900) : random(200);
+    std::set<std::uint32_t> current;
+    for (std::uint32_t k = 0; k < n; ++k) {
+      vfray::ComputedFace<double> f{};
+      f.owner = ++owner;
+      paper.add(f);
+      const std::uint32_t at = recycle.add(f);
+      ASSERT_LT(at, recycle.faces.v.size());
+      ASSERT_TRUE(current.insert(at).second) << "face " << face << ": record " << at << " overwritten";
+    }
+    for (const std::uint32_t at : current) ASSERT_GE(recycle.faces.v[at].owner, owner - n + 1);
+    ASSERT_EQ(recycle.faces.v.capacity(), paper.faces.v.capacity()) << "face " << face;
+    ASSERT_EQ(recycle.faces.peakBytes, paper.faces.peakBytes) << "face " << face;
+  }
+  EXPECT_GT(recycle.faces.v.capacity(), 256u);  // it grew at least once
+}
+
 TEST(VfRay, OptionsAreChecked) {
   EXPECT_THROW(makeWith({"bogus=1"}), InputError);
   EXPECT_THROW(makeWith({"precision=half"}), InputError);
@@ -436,7 +486,10 @@ TEST(VfRay, OptionsAreChecked) {
   EXPECT_THROW(makeWith({"keepFaces=lots"}), InputError);
   EXPECT_THROW(makeWith({"keepFaces=1048577"}), InputError);
   EXPECT_THROW(makeWith({"faceOrder=random"}), InputError);
+  EXPECT_THROW(makeWith({"faceStore=lru"}), InputError);
+  EXPECT_THROW(makeWith({"faceStore=recycle", "keepFaces=8"}), InputError);  // two store policies
   EXPECT_NO_THROW(makeWith({"precision=float", "neighbours=1", "keepFaces=8", "faceOrder=depth"}));
+  EXPECT_NO_THROW(makeWith({"precision=float", "faceStore=recycle", "faceOrder=depth"}));
   auto r = makeWith({});
   EXPECT_EQ(r->name(), "vfray");
   EXPECT_TRUE(r->capabilities().hexes);

@@ -137,7 +137,9 @@ class Walker {
     return create(key, c, t);
   }
 
-  std::uint32_t create(std::uint32_t key, std::uint32_t c, const Tri& t) {
+  // Out of line: the step's loop stays small (inlined, it took faceIndex out of the loop with
+  // it, +30 instructions per step on the Blunt Fin).
+  [[gnu::noinline]] std::uint32_t create(std::uint32_t key, std::uint32_t c, const Tri& t) {
     const Tri st = sortedTri(t);
     const ViewPoint<Real>&a = view_[st[0]], &b = view_[st[1]], &cc = view_[st[2]];
     const auto& s = mesh_.scalars;
