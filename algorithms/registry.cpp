@@ -24,31 +24,33 @@ namespace umvr {
 const std::vector<AlgorithmEntry>& algorithms() {
   // Every renderer's revision rose by one at stop 11, when the shared integrator took an inline
   // exponential and the shared edge test an inline filter (algorithms/common/README.md): the
-  // same images to 1 ULP of exp, 5-10 % fewer instructions a step for each of them.
+  // same images to 1 ULP of exp, 5-10 % fewer instructions a step for each of them; and again
+  // at stop 17, when the integrator's one-piece segments took a path without a stack frame
+  // (the same images bit for bit, 1-7 % fewer instructions a step).
   static const std::vector<AlgorithmEntry> table = {
       {"reference", "Reference", "brute force: every candidate cell clipped per ray in long double", makeReference},
 #if UMVR_HAVE_VFRAY
       // 3: the face-creation histogram counted only in statistics frames, not timed ones (stop 13);
       // 4: visible faces cast in the shared screen order by default (stop 16, screen_order.h).
-      {"vfray", "VF-Ray", "visible-face driven ray casting (Ribeiro et al. 2007)", makeVfRay, 4},
+      {"vfray", "VF-Ray", "visible-face driven ray casting (Ribeiro et al. 2007)", makeVfRay, 5},
 #endif
 #if UMVR_HAVE_BUNYK
       // 3: edge functions on vertices relative to the pixel, the exit test inline (stop 12);
       // 4: a face's planes and cells in one record (stop 13); 5: pixels in the shared screen
       // order (stop 16).
-      {"bunyk", "Bunyk", "ray casting with precomputed faces (Bunyk, Kaufman, Silva 1997)", makeBunyk, 5},
+      {"bunyk", "Bunyk", "ray casting with precomputed faces (Bunyk, Kaufman, Silva 1997)", makeBunyk, 6},
 #endif
 #if UMVR_HAVE_MERAY
       // 4 (and EME-Ray's): pixels in the shared screen order (stop 16).
-      {"meray", "ME-Ray", "memory-efficient ray casting (Pina et al. 2007)", makeMeRay, 4},
+      {"meray", "ME-Ray", "memory-efficient ray casting (Pina et al. 2007)", makeMeRay, 5},
 #endif
 #if UMVR_HAVE_EMERAY
-      {"emeray", "EME-Ray", "ME-Ray without a face store (Pina et al. 2007)", makeEmeRay, 4},
+      {"emeray", "EME-Ray", "ME-Ray without a face store (Pina et al. 2007)", makeEmeRay, 5},
 #endif
 #if UMVR_HAVE_ZSWEEP
       // 2: units in blocks of six (stop 8); 3 (stop 11, above) also covers stop 12's rounding of
       // its rows per vertex without libm (the same rows, bit-identical images).
-      {"zsweep", "ZSweep", "sweep-plane cell projection (Farias, Mitchell, Silva 2000)", makeZSweep, 3},
+      {"zsweep", "ZSweep", "sweep-plane cell projection (Farias, Mitchell, Silva 2000)", makeZSweep, 4},
 #endif
   };
   return table;

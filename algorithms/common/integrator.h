@@ -100,7 +100,21 @@ class Integrator {
   // called once per cell step by every algorithm. Its cost is one piece per control point
   // strictly inside the segment, plus a binary search (log2 of the points) when sFront is
   // not the carried scalar: never a scan of the whole transfer function.
-  int segment(double length, double sFront, double sBack, Rgba& px, SegmentCarry& carry) const {
+  [[gnu::noinline]] int segment(double length, double sFront, double sBack, Rgba& px, SegmentCarry& carry) const {
+    // The renderers' common case first: a table integrator, the front the carried back, the
+    // back in the same interval (the tests are locateFrom's, NaN-safe): one piece, and so
+    // little live state that this path needs no stack frame. The rest is the general path.
+    if (tableSize_ != 0 && sFront == carry.s && length > 0 && sBack == sBack) {
+      const int k = carry.k;
+      const double* b = breakPoints();
+      if (!(b[k + 1] <= sBack) && !(b[k] > sBack)) {
+        const TfSample back = sampleIn(k, sBack);
+        compositePiece(length, carry.sample, back, px);
+        carry.s = sBack;
+        carry.sample = back;
+        return 1;
+      }
+    }
     NoWorkCount none;
     return segment(length, sFront, sBack, px, carry, none);
   }
@@ -110,7 +124,8 @@ class Integrator {
   }
   // The same, counting the control points examined into `count` (for tests).
   template <class Count>
-  int segment(double length, double sFront, double sBack, Rgba& px, SegmentCarry& carry, Count& count) const;
+  [[gnu::noinline]] int segment(double length, double sFront, double sBack, Rgba& px, SegmentCarry& carry,
+                                Count& count) const;
 
   // One linear piece with front/back samples (inline: every segment composites at least one).
   [[gnu::always_inline]] PieceResult piece(double length, const TfSample& f, const TfSample& b) const;
@@ -238,7 +253,7 @@ class Integrator {
 }
 
 template <class Count>
-inline int Integrator::segment(double D, double sf, double sb, Rgba& px, SegmentCarry& carry, Count& count) const {
+int Integrator::segment(double D, double sf, double sb, Rgba& px, SegmentCarry& carry, Count& count) const {
   if (!(D > 0)) return 0;
   if (kind_ == IntegratorKind::Midpoint) {
     const double sm = 0.5 * (sf + sb);

@@ -296,7 +296,9 @@ TEST(Integrator, SplitsAtControlPointsInRayOrder) {
 
 // A ray's carry (the back sample of its last segment) changes nothing: the same colour, bit
 // for bit, and the same piece counts as sampling both ends of every segment afresh, for
-// rising, falling and jumping scalars, repeated and coincident control points included.
+// rising, falling and jumping scalars, repeated and coincident control points included. For
+// the table integrators this also holds the one-piece fast path of segment() (a carried
+// front, the back in its interval) to the general path, which the fresh segments take.
 TEST(Integrator, CarryGivesTheSameSegments) {
   const TransferFunction tf({{0, 1, 0, 0, 0.5}, {0.2, 0.5, 0.5, 0, 3}, {0.5, 0, 1, 0, 0}, {0.5, 0, 0, 1, 2},
                              {0.7, 1, 1, 0, 8}, {0.9, 0.2, 0.2, 0.2, 1}, {1, 0, 0, 1, 4}});
