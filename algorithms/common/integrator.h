@@ -96,10 +96,11 @@ class Integrator {
   std::size_t tableBytes() const { return table_.size() * sizeof(float); }
 
   // Integrate the segment of length `length` whose scalar goes linearly from sFront to
-  // sBack, and composite it behind `px`. Returns the number of linear pieces. Inline: it is
-  // called once per cell step by every algorithm. Its cost is one piece per control point
-  // strictly inside the segment, plus a binary search (log2 of the points) when sFront is
-  // not the carried scalar: never a scan of the whole transfer function.
+  // sBack, and composite it behind `px`. Returns the number of linear pieces. Called once per
+  // cell step by every algorithm, out of line (forced inline into the walks it cost ME-Ray
+  // 9 %: its loop's registers spill; results/perf.md, "Stop 16"). Its cost is one piece per
+  // control point strictly inside the segment, plus a binary search (log2 of the points) when
+  // sFront is not the carried scalar: never a scan of the whole transfer function.
   [[gnu::noinline]] int segment(double length, double sFront, double sBack, Rgba& px, SegmentCarry& carry) const {
     // The renderers' common case first: a table integrator, the front the carried back, the
     // back in the same interval (the tests are locateFrom's, NaN-safe): one piece, and so
