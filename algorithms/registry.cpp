@@ -49,8 +49,12 @@ const std::vector<AlgorithmEntry>& algorithms() {
 #endif
 #if UMVR_HAVE_ZSWEEP
       // 2: units in blocks of six (stop 8); 3 (stop 11, above) also covers stop 12's rounding of
-      // its rows per vertex without libm (the same rows, bit-identical images).
-      {"zsweep", "ZSweep", "sweep-plane cell projection (Farias, Mitchell, Silva 2000)", makeZSweep, 4},
+      // its rows per vertex without libm (the same rows, bit-identical images); 5 (stop 19): the
+      // shared coverage's per-box edge set-up, the depth rounding and the unit shifts without
+      // libm or memmove calls (bit-identical images; 5 % fewer instructions a step). The shared
+      // coverage moved the ray casters' counts by 0.1 % or less (they scan only boundary faces
+      // with it), so their revisions stand.
+      {"zsweep", "ZSweep", "sweep-plane cell projection (Farias, Mitchell, Silva 2000)", makeZSweep, 5},
 #endif
   };
   return table;

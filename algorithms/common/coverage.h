@@ -7,6 +7,11 @@
 // the bound of a crossing, or every pixel of a row that runs along an edge, take the exact
 // test. The covered pixels, the order they are visited in (row-major), and the degenerate
 // events counted are those of calling triangleHitOriented at every pixel of the box.
+//
+// Everything that does not change from row to row is computed once per face and box (Edges):
+// the slopes, the box's bounds as doubles, and each edge's error bound for the whole box,
+// which is at least every row's own bound (the same formula on upper bounds of |x|, |q| and
+// |dv|, all roundings monotone). A row then costs each edge a product, a sum and a floor.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -25,6 +30,15 @@ inline constexpr double kUnitRoundoff = 1.1102230246251565e-16;  // 2^-53
 // Edge kinds: a crossing per row, horizontal (one sign per row, or zero on the edge's own
 // row), or a slope that overflowed (every row takes the exact test).
 inline constexpr std::uint8_t kCrossing = 0, kHorizontal = 1, kUnsafe = 2;
+
+// x = s.u + slope · (v - s.v), with q = slope · dv, has five roundings (three in the slope):
+// |x - exact| is at most u·|x| + 5.01·u·|q|, enlarged so that x ± bound rounds outward as
+// well; the last term covers underflow in the slope or the product. A bound that is not small
+// (a crossing far away, or not finite) sends the row to the exact test. Monotone in |x|, |q|
+// and |dv|, so that it holds for any larger arguments too.
+inline double crossingBound(double x, double q, double dv) {
+  return 8 * kUnitRoundoff * (std::abs(x) + std::abs(q)) + 1e-290 * (1 + std::abs(dv));
+}
 
 // Insertion sort of at most four runs by their first pixel.
 template <class Span>
@@ -53,8 +67,9 @@ class TriangleCoverage {
   // then calls the predicate).
   template <class Keep, class Visit>
   void forEach(const PixelRange& r, std::uint64_t& degenerateEvents, Keep&& keep, Visit&& visit) const {
+    const Edges edges(*this, r);
     for (int j = r.j0; j <= r.j1; ++j) {
-      const RowSpans row = spans(j, r.i0, r.i1);
+      const RowSpans row = spans(edges, j);
       for (int k = 0; k < row.count; ++k) {
         const Span& s = row.span[k];
         if (!s.test) {
@@ -80,22 +95,36 @@ class TriangleCoverage {
     int count = 0;
     Span span[4];
   };
-  RowSpans spans(int j, int i0, int i1) const;  // inline, below
+  // The row-independent part of spans() for the pixels of box r. Per edge k (p_[k] -> p_[k+1]):
+  // the inverse slope du/dv (du for a horizontal edge), its kind (coverage_detail), whether a
+  // pixel inside lies right of its crossing, and the crossing's error bound over r's rows
+  // (infinite when it is not small: each row then computes its own).
+  struct Edges {
+    Edges(const TriangleCoverage& t, const PixelRange& r);
+    int i0, i1;
+    double uFirst, uLast;    // the centres of pixels i0 and i1
+    double uBefore, uAfter;  // i0 - 1 and i1 + 1: a crossing between them may need a test
+    double slope[3], bound[3];
+    std::uint8_t kind[3];
+    bool lower[3];
+  };
+  // Row j of the box e was set up for (inline, below).
+  RowSpans spans(const Edges& e, int j) const;
 
  private:
   std::uint32_t id_[3];
   P2 p_[3];
   int area_;
-  // Per edge k (p_[k] -> p_[k+1]): the inverse slope du/dv (du for a horizontal edge), its
-  // kind (coverage_detail), and whether a pixel inside lies right of its crossing.
-  double slope_[3];
-  std::uint8_t kind_[3];
-  bool lower_[3];
 };
 
+inline TriangleCoverage::TriangleCoverage(std::uint32_t ia, P2 a, std::uint32_t ib, P2 b, std::uint32_t ic, P2 c,
+                                          int area)
+    : id_{ia, ib, ic}, p_{a, b, c}, area_(area) {}
+
 // Inline: it runs once per row of every projected face.
-inline TriangleCoverage::RowSpans TriangleCoverage::spans(int j, int i0, int i1) const {
+inline TriangleCoverage::RowSpans TriangleCoverage::spans(const Edges& e, int j) const {
   using namespace coverage_detail;
+  const int i0 = e.i0, i1 = e.i1;
   const double v = double(j) + 0.5;
   // The covered run is lo < u < hi; a pixel centre within an edge's bound of its crossing is
   // tested.
@@ -105,27 +134,27 @@ inline TriangleCoverage::RowSpans TriangleCoverage::spans(int j, int i0, int i1)
   int testCount = 0;
   for (int k = 0; k < 3; ++k) {
     const P2 s = p_[k];
-    if (kind_[k] == kHorizontal) {
+    if (e.kind[k] == kHorizontal) {
       // On the edge's own row every determinant is 0: the perturbation decides each pixel.
       if (v == s.v) return {1, {{i0, i1, true}}};
-      const int side = (slope_[k] > 0) == (v > s.v) ? 1 : -1;
+      const int side = (e.slope[k] > 0) == (v > s.v) ? 1 : -1;
       if (side != area_) covered = false;
       continue;
     }
-    if (kind_[k] == kUnsafe) return {1, {{i0, i1, true}}};
-    // x = s.u + slope · (v - s.v) with five roundings (three in the slope): |x - exact| is at
-    // most u·|x| + 5.01·u·|q|, enlarged so that x ± bound rounds outward as well; the last
-    // term covers underflow in the slope or the product. A bound that is not small (a crossing
-    // far away, or not finite) sends the row to the exact test.
-    const double dv = v - s.v, q = slope_[k] * dv, x = s.u + q;
-    const double bound = 8 * kUnitRoundoff * (std::abs(x) + std::abs(q)) + 1e-290 * (1 + std::abs(dv));
-    if (!(bound < 0.25)) return {1, {{i0, i1, true}}};
+    if (e.kind[k] == kUnsafe) return {1, {{i0, i1, true}}};
+    // The crossing, and its bound: the box's, or where that is not small the row's own.
+    const double dv = v - s.v, q = e.slope[k] * dv, x = s.u + q;
+    double bound = e.bound[k];
+    if (!(bound < 0.25)) {
+      bound = crossingBound(x, q, dv);
+      if (!(bound < 0.25)) return {1, {{i0, i1, true}}};
+    }
     const double xLo = x - bound, xHi = x + bound;
-    if (lower_[k]) lo = std::max(lo, xHi);
+    if (e.lower[k]) lo = std::max(lo, xHi);
     else hi = std::min(hi, xLo);
     // Pixel centres are 1 apart and the bound is below 1/4: only the centre floor(x) + 0.5
     // can lie within it.
-    if (x > double(i0) - 1 && x < double(i1) + 1) {
+    if (x > e.uBefore && x < e.uAfter) {
       const int n = floorInt(x);
       const double centre = double(n) + 0.5;
       if (n >= i0 && n <= i1 && centre >= xLo && centre <= xHi) tests[testCount++] = {n, n, true};
@@ -140,13 +169,13 @@ inline TriangleCoverage::RowSpans TriangleCoverage::spans(int j, int i0, int i1)
   if (covered) {
     // The first centre above lo and the last below hi, compared exactly.
     int c0 = i0, c1 = i1;
-    if (lo >= double(i0) + 0.5) {
-      if (!(lo < double(i1) + 0.5)) return out;
+    if (lo >= e.uFirst) {
+      if (!(lo < e.uLast)) return out;
       const int n = floorInt(lo);
       c0 = double(n) + 0.5 > lo ? n : n + 1;
     }
-    if (hi <= double(i1) + 0.5) {
-      if (!(hi > double(i0) + 0.5)) return out;
+    if (hi <= e.uLast) {
+      if (!(hi > e.uFirst)) return out;
       const int n = floorInt(hi);
       c1 = double(n) + 0.5 < hi ? n : n - 1;
     }

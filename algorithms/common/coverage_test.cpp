@@ -142,13 +142,33 @@ TEST(TriangleCoverage, OnlyPixelsNearAnEdgeTakeTheExactTest) {
   // A generic triangle: most rows have no test run at all (the point of the helper).
   const TriangleCoverage t(0, {3.3, 2.1}, 1, {40.7, 9.9}, 2, {12.2, 44.6}, orient2dSign({3.3, 2.1}, {40.7, 9.9}, {12.2, 44.6}));
   int tested = 0, covered = 0;
+  const TriangleCoverage::Edges edges(t, {0, 47, 0, 47});
   for (int j = 0; j < 48; ++j) {
-    const TriangleCoverage::RowSpans row = t.spans(j, 0, 47);
+    const TriangleCoverage::RowSpans row = t.spans(edges, j);
     for (int k = 0; k < row.count; ++k)
       (row.span[k].test ? tested : covered) += row.span[k].i1 - row.span[k].i0 + 1;
   }
   EXPECT_GT(covered, 500);
   EXPECT_LE(tested, 3);
+}
+
+TEST(TriangleCoverage, RowsBoundTheirOwnCrossingWhereTheBoxBoundIsNotSmall) {
+  // A nearly horizontal edge (slope 1e14): over the whole box its crossing's bound is not small,
+  // but on the rows next to it the crossing is near enough to bound, and those rows are
+  // decided without the exact test; the coverage is still the predicate's everywhere.
+  const P2 a{2.2, 20.3}, b{40.7, 20.3 + 38.5e-14}, c{21.1, 46.6};
+  const Tri t{{0, 1, 2}, {a, b, c}};
+  Compared seen;
+  expectSameAsBruteForce(t, kScreen, seen);
+  EXPECT_EQ(seen.covered, 1);
+  const TriangleCoverage coverage(0, a, 1, b, 2, c, orient2dSign(a, b, c));
+  const TriangleCoverage::Edges edges(coverage, kScreen);
+  EXPECT_FALSE(edges.bound[0] < 0.25);
+  const TriangleCoverage::RowSpans row = coverage.spans(edges, 21);  // v = 21.5: q = 1.2e14
+  int tested = 0, covered = 0;
+  for (int k = 0; k < row.count; ++k) (row.span[k].test ? tested : covered) += row.span[k].i1 - row.span[k].i0 + 1;
+  EXPECT_GT(covered, 0);
+  EXPECT_LE(tested, 2);
 }
 
 }  // namespace

@@ -45,14 +45,14 @@ void PixelLists::insertBeforeTail(PixelList& l, Entry e) {
     UnitBlock& block = pool_[b];
     const bool last = block.next == kNoBlock;
     if (block.count < UnitBlock::kBlockUnits) {
-      for (int k = block.count; k > i; --k) put(block, k, get(block, k - 1));
+      shiftOn(block, i, block.count);
       put(block, i, e);
-      if (last && i == block.count) l.tailDepthUp = roundUp(e.depth);
+      if (last && i == block.count) l.tailDepthUp = roundUpToFloat(e.depth);
       ++block.count;
       return;
     }
     const Entry out = get(block, UnitBlock::kBlockUnits - 1);
-    for (int k = UnitBlock::kBlockUnits - 1; k > i; --k) put(block, k, get(block, k - 1));
+    shiftOn(block, i, UnitBlock::kBlockUnits - 1);
     put(block, i, e);
     e = out;
     if (last) {
@@ -143,7 +143,7 @@ bool PixelLists::flush(double zFlush, const Integrator& integrator, float* rgba,
     }
     // Move the front to the head of its block.
     if (fi > 0) {
-      for (int k2 = fi; k2 < fb->count; ++k2) put(*fb, k2 - fi, get(*fb, k2));
+      shiftToHead(*fb, fi);
       fb->count = std::uint8_t(fb->count - fi);
     }
     l.head = frontBlock;

@@ -5,8 +5,10 @@
 // them and never rescans the screen. As in the paper, the segments are composited into the
 // frame buffer itself (the float image), with no colour store of its own per pixel.
 #pragma once
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory_resource>
 #include <vector>
 
@@ -26,6 +28,18 @@ struct PixelList {
   std::uint8_t flags = 0;         // kHasFront | kDirty | kDone
 };
 inline constexpr std::uint8_t kHasFront = 1, kDirty = 2, kDone = 4;
+
+// The least float at or above d (d not NaN): float(d), or the next float up when that rounded
+// down. By its bits, not a libm call (it runs once per unit): a finite f steps one unit of
+// magnitude away from zero when positive, towards it when negative, and from either zero to
+// the least subnormal, as std::nextafter(f, INFINITY) does.
+inline float roundUpToFloat(double d) {
+  const float f = float(d);
+  if (!(double(f) < d)) return f;
+  if (f == 0) return std::numeric_limits<float>::denorm_min();
+  const std::uint32_t bits = std::bit_cast<std::uint32_t>(f);
+  return std::bit_cast<float>(f > 0 ? bits + 1 : bits - 1);
+}
 
 class PixelLists {
  public:
@@ -87,6 +101,19 @@ class PixelLists {
     b.depth[i] = e.depth, b.scalar[i] = e.scalar, b.kind[i] = e.kind, b.role[i] = e.role;
   }
   static Entry get(const UnitBlock& b, int i) { return {b.depth[i], b.scalar[i], b.kind[i], b.role[i]}; }
+  // Move units [from, to) of b one place on (to < kBlockUnits), or units [from, b.count) to
+  // the head. Loops over the block's fixed slots, unrolled: as loops over the units, GCC made
+  // them four memmove calls of a few bytes each.
+  static void shiftOn(UnitBlock& b, int from, int to) {
+#pragma GCC unroll 8
+    for (int k = UnitBlock::kBlockUnits - 1; k > 0; --k)
+      if (k > from && k <= to) put(b, k, get(b, k - 1));
+  }
+  static void shiftToHead(UnitBlock& b, int from) {
+#pragma GCC unroll 8
+    for (int k = 0; k + 1 < UnitBlock::kBlockUnits; ++k)
+      if (k + from < b.count) put(b, k, get(b, k + from));
+  }
   // Among units of one depth: enders first, then units of flat cells only, then starters.
   static int tieRank(unsigned role) { return (role & kUnitEnds) ? 0 : ((role & kUnitStarts) ? 2 : 1); }
   // Whether unit i of b stays in front of e.
@@ -107,7 +134,7 @@ class PixelLists {
       l.head = l.tail = pool_.allocate();
       put(pool_[l.tail], 0, e);
       pool_[l.tail].count = 1;
-      l.tailDepthUp = roundUp(e.depth);
+      l.tailDepthUp = roundUpToFloat(e.depth);
     } else if (UnitBlock& t = pool_[l.tail]; double(l.tailDepthUp) < e.depth || notAfter(t, t.count - 1, e)) {
       if (t.count < UnitBlock::kBlockUnits) {
         put(t, t.count++, e);
@@ -118,7 +145,7 @@ class PixelLists {
         put(pool_[id], 0, e);
         pool_[id].count = 1;
       }
-      l.tailDepthUp = roundUp(e.depth);
+      l.tailDepthUp = roundUpToFloat(e.depth);
     } else {
       insertBeforeTail(l, e);
     }
@@ -135,11 +162,6 @@ class PixelLists {
   // Insert e where it belongs in a list whose deepest unit does not stay in front of it,
   // shifting the deeper units one place on (a full block passes its last unit to the next).
   void insertBeforeTail(PixelList& l, Entry e);
-  static float roundUp(double d) {
-    float f = float(d);
-    return double(f) < d ? std::nextafter(f, INFINITY) : f;
-  }
-
   std::pmr::vector<PixelList> lists_;
   std::pmr::vector<std::uint32_t> dirty_;  // reserved to the pixel count: never reallocates
   UnitPool pool_;

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -112,6 +114,27 @@ TEST(PixelLists, AnyInsertionOrderCompositesAsFrontToBack) {
     }
     EXPECT_GE(maxFirstRound, maxSorted);  // inserted early, units wait longer
   }
+}
+
+TEST(RoundUpToFloat, IsTheLeastFloatAtOrAbove) {
+  // Against std::nextafter on doubles near floats of every sign and scale, zeros, subnormals
+  // and the largest float.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::vector<double> values{0.0, -0.0, 1e-320, -1e-320, 1e-45, -1e-45, double(std::numeric_limits<float>::max()),
+                             -double(std::numeric_limits<float>::max()), 1.0, -1.0};
+  for (int n = 0; n < 20000; ++n) values.push_back(std::ldexp(mantissa(rng), int(rng() % 300) - 150));
+  int roundedDown = 0;
+  for (const double d : values) {
+    const float f = float(d);
+    const float expected = double(f) < d ? std::nextafter(f, INFINITY) : f;
+    const float got = roundUpToFloat(d);
+    ASSERT_EQ(std::signbit(got), std::signbit(expected)) << d;
+    ASSERT_EQ(got, expected) << d;
+    ASSERT_GE(double(got), d) << d;
+    roundedDown += double(f) < d;
+  }
+  EXPECT_GT(roundedDown, 5000);
 }
 
 }  // namespace
