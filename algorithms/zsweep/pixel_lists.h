@@ -102,7 +102,7 @@ class PixelLists {
   }
   static Entry get(const UnitBlock& b, int i) { return {b.depth[i], b.scalar[i], b.kind[i], b.role[i]}; }
   // Move units [from, to) of b one place on (to < kBlockUnits), or units [from, b.count) to
-  // the head. Loops over the block's fixed slots, unrolled: as loops over the units, GCC made
+  // the head (from >= 1). Loops over the block's fixed slots, unrolled: as loops over the units, GCC made
   // them four memmove calls of a few bytes each.
   static void shiftOn(UnitBlock& b, int from, int to) {
 #pragma GCC unroll 8
