@@ -24,14 +24,12 @@ std::vector<int> allowedCpus() {
 
 namespace {
 
-// A random cycle through 2 MiB of 32-bit indices (L2 and L3 traffic, as a renderer's cell
-// walk makes) with a dependent multiply-add beside it. The result is returned so that the
-// work cannot be dropped.
-double probeOnce(const std::vector<std::uint32_t>& next) {
+// Follow `steps` links of `next` from slot `k` with a dependent multiply-add beside them; `k`
+// is left at the slot reached. The result is returned so that the work cannot be dropped.
+double probeOnce(const std::vector<std::uint32_t>& next, int steps, std::uint32_t& k) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::uint32_t k = 0;
   double x = 1.0;
-  for (int step = 0; step < 1 << 20; ++step) {
+  for (int step = 0; step < steps; ++step) {
     k = next[k];
     x = x * 0.9999999 + double(k & 7);
   }
@@ -39,17 +37,17 @@ double probeOnce(const std::vector<std::uint32_t>& next) {
   return seconds + (x < 0 ? 1e-300 * double(k) : 0.0);
 }
 
-// One cycle through every slot (Sattolo's shuffle with a fixed LCG: the same probe on every
-// CPU and every run).
-std::vector<std::uint32_t> probeCycle() {
-  std::vector<std::uint32_t> next(std::size_t(1) << 19);
-  std::iota(next.begin(), next.end(), 0u);
-  std::uint64_t state = 0x9e3779b97f4a7c15ull;
-  for (std::size_t i = next.size() - 1; i > 0; --i) {
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    const std::size_t j = std::size_t(state >> 33) % i;
-    std::swap(next[i], next[j]);
-  }
+// The cache probe: a random cycle through 2 MiB of 32-bit indices, 2^20 steps.
+constexpr std::size_t kCacheSlots = std::size_t(1) << 19;
+constexpr int kCacheSteps = 1 << 20;
+// The memory probe: one 4-byte slot per 64-byte line of 64 MiB, 2^17 steps a try, each try
+// going on where the last stopped: two CPUs' four tries read every line once, and a line is
+// read again only after 64 MiB of others, so no try finds its lines in a cache.
+constexpr std::size_t kMemorySlots = std::size_t(1) << 24, kMemoryStride = 16;
+constexpr int kMemorySteps = 1 << 17;
+
+const std::vector<std::uint32_t>& memoryCycle() {
+  static const std::vector<std::uint32_t> next = strideCycle(kMemorySlots, kMemoryStride);
   return next;
 }
 
@@ -63,8 +61,37 @@ bool pinTo(int cpu) {
 
 }  // namespace
 
-std::vector<double> probeCpus(const std::vector<int>& cpus, int tries) {
-  const std::vector<std::uint32_t> next = probeCycle();
+// Sattolo's shuffle with a fixed LCG (the same probe on every CPU and every run) of the
+// stride-th slots: one cycle through all of them. With stride 1 and 2^19 slots this is the
+// cache probe's cycle of every earlier result, so their times stay comparable.
+std::vector<std::uint32_t> strideCycle(std::size_t slots, std::size_t stride) {
+  const std::size_t n = slots / stride;
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::uint64_t state = 0x9e3779b97f4a7c15ull;
+  for (std::size_t i = n - 1; i > 0; --i) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const std::size_t j = std::size_t(state >> 33) % i;
+    std::swap(order[i], order[j]);
+  }
+  if (stride == 1) return order;
+  std::vector<std::uint32_t> next(slots, 0u);
+  for (std::size_t k = 0; k < n; ++k) next[k * stride] = std::uint32_t(order[k] * stride);
+  return next;
+}
+
+std::vector<double> probeCpus(const std::vector<int>& cpus, int tries, ProbeKind kind) {
+  const bool memory = kind == ProbeKind::Memory;
+  const std::vector<std::uint32_t> cache = memory ? std::vector<std::uint32_t>() : strideCycle(kCacheSlots, 1);
+  const std::vector<std::uint32_t>& next = memory ? memoryCycle() : cache;
+  const int steps = memory ? kMemorySteps : kCacheSteps;
+  std::uint32_t k = 0;
+  // The cache probe reads the same 2 MiB every try (from slot 0, as it always has); the memory
+  // probe never comes back to a line soon.
+  auto once = [&] {
+    if (!memory) k = 0;
+    return probeOnce(next, steps, k);
+  };
   cpu_set_t saved;
   CPU_ZERO(&saved);
   const bool restore = sched_getaffinity(0, sizeof saved, &saved) == 0;
@@ -74,8 +101,8 @@ std::vector<double> probeCpus(const std::vector<int>& cpus, int tries) {
       seconds.push_back(-1);
       continue;
     }
-    double best = probeOnce(next);  // also brings the buffer into this CPU's caches
-    for (int t = 0; t < tries; ++t) best = std::min(best, probeOnce(next));
+    double best = once();  // also brings the cache probe's buffer into this CPU's caches
+    for (int t = 0; t < tries; ++t) best = std::min(best, once());
     seconds.push_back(best);
   }
   if (restore) sched_setaffinity(0, sizeof saved, &saved);
@@ -90,7 +117,7 @@ std::vector<double> probeCpusTogether(const std::vector<int>& cpus, int tries) {
   for (int k = 0; k < n; ++k) {
     threads.emplace_back([&, k] {
       const bool pinned = pinTo(cpus[std::size_t(k)]);
-      const std::vector<std::uint32_t> next = probeCycle();  // each its own, as threads' structures are
+      const std::vector<std::uint32_t> next = strideCycle(kCacheSlots, 1);  // each its own, as threads' are
       ready.fetch_add(1);
       while (ready.load() < n) std::this_thread::yield();
       if (!pinned) {
@@ -99,10 +126,12 @@ std::vector<double> probeCpusTogether(const std::vector<int>& cpus, int tries) {
       }
       // Keep probing until every thread has its tries, and count a probe only when no thread
       // had stopped by its end: each counted probe ran while all the others were running too.
-      probeOnce(next);  // warm-up: brings the buffer into this CPU's caches
+      std::uint32_t slot = 0;
+      probeOnce(next, kCacheSteps, slot);  // warm-up: brings the buffer into this CPU's caches
       double best = -1.0;
       for (int t = 0; finished.load() < n; ++t) {
-        const double s = probeOnce(next);
+        slot = 0;
+        const double s = probeOnce(next, kCacheSteps, slot);
         if (finished.load() < n) best = best < 0 ? s : std::min(best, s);
         if (t + 1 == tries) finished.fetch_add(1);
       }

@@ -5,6 +5,8 @@
 // time ratio between two cells measures the CPUs. So the matrix probes every CPU it may use
 // just before a cell and runs the cell on the fastest.
 #pragma once
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace umvr {
@@ -12,10 +14,23 @@ namespace umvr {
 // The CPUs this process may run on (its affinity mask), in increasing order.
 std::vector<int> allowedCpus();
 
-// Seconds a fixed probe (dependent reads over 2 MiB and a floating-point chain, about 15 ms)
-// takes on each of `cpus`, the best of `tries`, measured by pinning the calling thread to
-// each in turn; its affinity is restored. A CPU it cannot run on gets a negative time.
-std::vector<double> probeCpus(const std::vector<int>& cpus, int tries = 3);
+// What a probe exercises. Cache: dependent reads over 2 MiB with a floating-point chain beside
+// them (about 15 ms), the L2/L3 traffic of a renderer's cell walk. Memory: dependent reads of
+// one word per cache line in a random cycle through 64 MiB (about 20 ms), so nearly every read
+// misses every cache and the TLB, as the scattered lists of a large image do. A slow host
+// period can slow memory far more than compute: in one stretch ZSweep's 4096² cells ran up to
+// 38 % slow while the cache probe stayed within its noise (results/README.md).
+enum class ProbeKind { Cache, Memory };
+
+// Seconds a fixed probe of `kind` takes on each of `cpus`, the best of `tries`, measured by
+// pinning the calling thread to each in turn; its affinity is restored. A CPU it cannot run on
+// gets a negative time.
+std::vector<double> probeCpus(const std::vector<int>& cpus, int tries = 3, ProbeKind kind = ProbeKind::Cache);
+
+// The memory probe's cycle: next[k] is the slot read after slot k, for every `stride`-th slot
+// of `slots` (the others are 0); from slot 0 it visits each of them once before it returns.
+// Built once per process (64 MiB with the probe's sizes); exposed for its test.
+std::vector<std::uint32_t> strideCycle(std::size_t slots, std::size_t stride);
 
 // Seconds the same probe takes on each of `cpus` when all of them run it at once (one thread
 // pinned to each, best of `tries` probes that overlapped every other thread's): beside

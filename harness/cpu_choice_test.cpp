@@ -42,6 +42,33 @@ TEST(CpuChoice, ProbeTimesEveryCpuAndRestoresTheAffinity) {
   expectATimePerAllowedCpu([](const std::vector<int>& cpus) { return probeCpus(cpus, 1); }, CPU_SETSIZE + 7);
 }
 
+TEST(CpuChoice, MemoryProbeTimesEveryCpuAndRestoresTheAffinity) {
+  expectATimePerAllowedCpu([](const std::vector<int>& cpus) { return probeCpus(cpus, 1, ProbeKind::Memory); }, -1);
+}
+
+// The memory probe's cycle reads each stride-th slot once before it comes back to slot 0 (a
+// shorter cycle would stay in a cache and measure nothing), and never lands between them.
+TEST(CpuChoice, StrideCycleVisitsEveryStrideSlotOnce) {
+  for (const std::size_t stride : {std::size_t(1), std::size_t(16)}) {
+    const std::size_t slots = 4096, n = slots / stride;
+    const std::vector<std::uint32_t> next = strideCycle(slots, stride);
+    ASSERT_EQ(next.size(), slots);
+    std::vector<bool> seen(slots, false);
+    std::uint32_t k = 0;
+    for (std::size_t step = 0; step < n; ++step) {
+      ASSERT_EQ(k % stride, 0u) << "step " << step;
+      ASSERT_FALSE(seen[k]) << "slot " << k << " again at step " << step << " of " << n;
+      seen[k] = true;
+      k = next[k];
+    }
+    EXPECT_EQ(k, 0u) << "stride " << stride;
+    // Not the identity order either: consecutive reads are not neighbours in memory.
+    std::size_t adjacent = 0;
+    for (std::size_t i = 0; i < slots; i += stride) adjacent += next[i] == i + stride;
+    EXPECT_LT(adjacent, n / 16) << "stride " << stride;
+  }
+}
+
 // All at once (each counted probe overlapped the others').
 TEST(CpuChoice, ProbeTogetherTimesEveryCpu) {
   expectATimePerAllowedCpu([](const std::vector<int>& cpus) { return probeCpusTogether(cpus, 2); }, -3);
@@ -63,8 +90,8 @@ TEST(CpuChoice, FastestSkipsCpusThatCouldNotBeProbed) {
   EXPECT_EQ(fastest({}), -1);
 }
 
-// `umvr cpus --json`, which the scaling report reads: one time alone and one together per
-// allowed CPU, and their ceiling; a bad --tries is refused, naming the option.
+// `umvr cpus --json`, which the scaling report reads: one time alone, one together and one of
+// the memory probe per allowed CPU, and their ceiling; a bad --tries is refused, naming the option.
 TEST(CpusCommand, JsonHasEveryAllowedCpuAloneAndTogether) {
   const std::string cmd = std::string("'") + UMVR_EXE + "' cpus --json --tries 1";
   FILE* pipe = ::popen(cmd.c_str(), "r");
@@ -78,9 +105,11 @@ TEST(CpusCommand, JsonHasEveryAllowedCpuAloneAndTogether) {
   EXPECT_EQ(cpus, allowedCpus());
   ASSERT_EQ(j.at("aloneSeconds").size(), cpus.size());
   ASSERT_EQ(j.at("togetherSeconds").size(), cpus.size());
+  ASSERT_EQ(j.at("memorySeconds").size(), cpus.size());
   for (std::size_t k = 0; k < cpus.size(); ++k) {
     EXPECT_GT(j["aloneSeconds"][k].get<double>(), 0.0);
     EXPECT_GT(j["togetherSeconds"][k].get<double>(), 0.0);
+    EXPECT_GT(j["memorySeconds"][k].get<double>(), 0.0);
   }
   EXPECT_DOUBLE_EQ(j.at("ceiling").get<double>(), parallelCeiling(j["aloneSeconds"].get<std::vector<double>>(),
                                                                    j["togetherSeconds"].get<std::vector<double>>()));

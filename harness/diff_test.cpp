@@ -371,7 +371,7 @@ std::string tableLine(const std::string& table, const std::string& prefix) {
 // Every CPU probe of a raw result set to `seconds`: a test's own busy machine must not decide
 // which runs the tables mark host-slow (§).
 void setProbes(nlohmann::json& result, double seconds) {
-  for (const char* probe : {"probeSeconds", "probeSecondsAfter"})
+  for (const char* probe : {"probeSeconds", "probeSecondsAfter", "memoryProbeSeconds", "memoryProbeSecondsAfter"})
     for (auto& t : result["cpuChoice"][probe]) t = seconds;
 }
 
@@ -482,9 +482,9 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsThatSharedTheirCpu) {
   EXPECT_EQ(table2.find("‡"), std::string::npos) << table2;
 }
 
-// A run whose CPU probe (before or after it) was much slower than the median probe of the
-// runs is marked in the time tables, named in the note, and the pixel-scaling claim says which
-// of its steps rest on such a run.
+// A run whose cache or memory probe (before or after it) was much slower than the median of
+// that probe over the runs is marked in the time tables, named in the note with the probe that
+// saw it, and the pixel-scaling claim says which of its steps rest on such a run.
 TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredWhileTheHostWasSlow) {
   if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
   if (!fs::exists(umvrBinary())) GTEST_SKIP() << "umvr not built at " << umvrBinary();
@@ -505,6 +505,8 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredWhileTheHostWasSlow) {
       if (std::string(algorithm) == "meray" && std::string(size) == "16") c["probeSecondsAfter"][0] = 0.020;
       if (std::string(algorithm) == "vfray" && std::string(size) == "32")
         for (auto& t : c["probeSeconds"]) t = 0.030;
+      // Slow at memory alone, by less than the others but more than the threshold.
+      if (std::string(algorithm) == "meray" && std::string(size) == "32") c["memoryProbeSecondsAfter"][0] = 0.013;
       std::ofstream(p) << j.dump(2);
     }
   const Result r = makeSmokeTables(dir);
@@ -516,8 +518,14 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredWhileTheHostWasSlow) {
   ASSERT_FALSE(line.empty()) << table3;
   EXPECT_EQ(line.find("§"), line.rfind("§")) << "only ME-Ray's cell: " << line;
   EXPECT_NE(line.find("%§ |"), std::string::npos) << line;
-  EXPECT_NE(table3.find("in 2 of the 4 probed runs the CPU probe"), std::string::npos) << table3;
-  EXPECT_NE(table3.find("slowest: VF-Ray cube 32x32 3.00×, ME-Ray cube 16x16 2.00×"), std::string::npos) << table3;
+  const std::string line32 = tableLine(table3, "| cube | 32x32 | ");
+  EXPECT_NE(line32.find("§"), line32.rfind("§")) << "VF-Ray's and ME-Ray's cells: " << line32;
+  EXPECT_NE(table3.find("in 3 of the 4 probed runs a probe"), std::string::npos) << table3;
+  EXPECT_NE(table3.find("slowest: VF-Ray cube 32x32 3.00× (cache), ME-Ray cube 16x16 2.00× (cache), ME-Ray cube "
+                        "32x32 1.30× (memory)"),
+            std::string::npos)
+      << table3;
+  EXPECT_NE(table3.find("the memory probe (since stop 20) on 4."), std::string::npos) << table3;
   EXPECT_NE(claims.find("cube 16x16 → 32x32: "), std::string::npos) << claims;
   EXPECT_NE(claims.find("§ host slow at 32x32"), std::string::npos) << claims;
   EXPECT_NE(claims.find("Steps with a run measured while the host was slow (§, results/table3.md): 1 of 1; no "

@@ -100,20 +100,25 @@ def contended_note(runs):
             "`make reproduce-tables RERUN_CONTENDED=1` measures them again."]
 
 
-# A run was measured while the host was slow when the CPU probe around it (harness/cpu_choice.h:
+# A run was measured while the host was slow when a probe around it (harness/cpu_choice.h:
 # before the run and after it, on the CPU it ran on; `cpuChoice` in the raw result) took more
-# than this much longer than the median probe of all the runs in the table (the probe itself
-# varies by about ±7 % on a quiet host). Across a matrix of hours the host's speed drifts, and
-# a ratio between two runs measured apart then measures the host as well as the renderers.
-HOST_SLOW_ABOVE = 0.15
+# than its threshold longer than the median of that probe over all the runs in the table. Two
+# probes: the cache probe (2 MiB; it varies by about ±7 % on a quiet host) and, since stop 20,
+# the memory probe (64 MiB, a cache and TLB miss a read), which sees a host slow to serve memory
+# that the cache probe does not. Across a matrix of hours the host's speed drifts, and a ratio
+# between two runs measured apart then measures the host as well as the renderers.
+HOST_PROBES = {  # name: (key before the run, key after it, threshold)
+    "cache": ("probeSeconds", "probeSecondsAfter", 0.15),
+    "memory": ("memoryProbeSeconds", "memoryProbeSecondsAfter", 0.15),
+}
 HOST_SLOW_MARK = "§"
 
 
-def probe_seconds(j):
-    """The probe's times on the CPU(s) the run used, before and after it; [] for a run made
-    before the matrix probed every cell (stop 15)."""
+def probe_seconds(j, before_key="probeSeconds", after_key="probeSecondsAfter"):
+    """One probe's times on the CPU(s) the run used, before and after it; [] for a run made
+    before the matrix recorded that probe for every cell (cache: stop 15; memory: stop 20)."""
     c = j.get("cpuChoice", {})
-    cpus, before, after = c.get("cpus", []), c.get("probeSeconds", []), c.get("probeSecondsAfter", [])
+    cpus, before, after = c.get("cpus", []), c.get(before_key, []), c.get(after_key, [])
     if not before or len(before) != len(cpus) or not after:
         return []
     if c.get("pinned"):
@@ -121,20 +126,35 @@ def probe_seconds(j):
     return [t for t in before + after if t > 0]
 
 
+def median_of(values):
+    v = sorted(values)
+    return (v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])) if v else None
+
+
 def mark_host_speed(runs):
-    """Set each run's "hostSlowdown": its slowest probe over the median probe of all the runs
-    (None where it has no probe)."""
-    probes = {id(r): probe_seconds(r["json"]) for r in runs if r["status"] == "ok" and not r["cachegrind"]}
-    every = sorted(t for p in probes.values() for t in p)
-    median = (every[len(every) // 2] if len(every) % 2 else 0.5 * (every[len(every) // 2 - 1] + every[len(every) // 2])
-              ) if every else None
+    """Set each run's "hostSlowdown": for each probe it has, its slowest time over the median of
+    that probe over all the runs ({} where it has none)."""
+    timed = [r for r in runs if r["status"] == "ok" and not r["cachegrind"]]
     for r in runs:
-        p = probes.get(id(r))
-        r["hostSlowdown"] = max(p) / median if p and median else None
+        r["hostSlowdown"] = {}
+    for name, (before_key, after_key, _) in HOST_PROBES.items():
+        probes = {id(r): probe_seconds(r["json"], before_key, after_key) for r in timed}
+        median = median_of(t for p in probes.values() for t in p)
+        for r in timed:
+            p = probes[id(r)]
+            if p and median:
+                r["hostSlowdown"][name] = max(p) / median
+
+
+def host_slow_by(run):
+    """The probes that saw the host slow around `run`, with their slowdowns, slowest first."""
+    found = [(run["hostSlowdown"][n], n) for n, (_, _, above) in HOST_PROBES.items()
+             if run and run.get("hostSlowdown", {}).get(n, 0) > 1 + above]
+    return sorted(found, reverse=True)
 
 
 def host_slow(run):
-    return bool(run and run.get("hostSlowdown") and run["hostSlowdown"] > 1 + HOST_SLOW_ABOVE)
+    return bool(run and host_slow_by(run))
 
 
 def time_mark(run):
@@ -148,13 +168,16 @@ def host_speed_note(runs):
         return ["", f"Host speed: none of these {len(timed)} runs has the CPU probe of every cell (`cpuChoice."
                 "probeSecondsAfter`, recorded since stop 15), so a drift of the host between cells is not flagged "
                 "here."]
-    slow = sorted((r for r in probed if host_slow(r)), key=lambda r: -r["hostSlowdown"])
+    slow = sorted((r for r in probed if host_slow(r)), key=lambda r: -host_slow_by(r)[0][0])
     worst = ", ".join(f"{DISPLAY.get(r['algorithm'], r['algorithm'])} {r['dataset']} {r['size']} "
-                      f"{r['hostSlowdown']:.2f}×" for r in slow[:5])
-    line = (f"{HOST_SLOW_MARK}: in {len(slow)} of the {len(probed)} probed runs the CPU probe before or after the "
-            f"run took more than {HOST_SLOW_ABOVE:.0%} longer than the median probe of these runs"
+                      f"{host_slow_by(r)[0][0]:.2f}× ({host_slow_by(r)[0][1]})" for r in slow[:5])
+    memory = sum(1 for r in probed if "memory" in r["hostSlowdown"])
+    line = (f"{HOST_SLOW_MARK}: in {len(slow)} of the {len(probed)} probed runs a probe before or after the run "
+            f"took more than {HOST_PROBES['cache'][2]:.0%} longer than the median of that probe over these runs"
             + (f" (slowest: {worst})" if slow else "")
-            + ": the host served them slowly and their times are inflated beside the others'.")
+            + ": the host served them slowly and their times are inflated beside the others'. Probes "
+            f"(harness/cpu_choice.h): the CPU's cache probe on all {len(probed)}, the memory probe (since stop 20) "
+            f"on {memory}.")
     if len(probed) < len(timed):
         line += f" {len(timed) - len(probed)} runs were made before every cell was probed and are not flagged."
     return ["", line]
