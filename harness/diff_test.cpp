@@ -505,8 +505,10 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredWhileTheHostWasSlow) {
       if (std::string(algorithm) == "meray" && std::string(size) == "16") c["probeSecondsAfter"][0] = 0.020;
       if (std::string(algorithm) == "vfray" && std::string(size) == "32")
         for (auto& t : c["probeSeconds"]) t = 0.030;
-      // Slow at memory alone, by less than the others but more than the threshold.
+      // Slow at memory alone, by less than the others but more than its threshold (25 %); a
+      // memory probe within it marks nothing.
       if (std::string(algorithm) == "meray" && std::string(size) == "32") c["memoryProbeSecondsAfter"][0] = 0.013;
+      if (std::string(algorithm) == "vfray" && std::string(size) == "16") c["memoryProbeSecondsAfter"][0] = 0.012;
       std::ofstream(p) << j.dump(2);
     }
   const Result r = makeSmokeTables(dir);

@@ -105,11 +105,12 @@ def contended_note(runs):
 # than its threshold longer than the median of that probe over all the runs in the table. Two
 # probes: the cache probe (2 MiB; it varies by about ±7 % on a quiet host) and, since stop 20,
 # the memory probe (64 MiB, a cache and TLB miss a read), which sees a host slow to serve memory
-# that the cache probe does not. Across a matrix of hours the host's speed drifts, and a ratio
+# that the cache probe does not. The memory probe is noisier: over 46 probes on a quiet host
+# (stop 20, CPU 1, 10 minutes) it ranged 0.91-1.16x its median, the cache probe 0.96-1.16x. Across a matrix of hours the host's speed drifts, and a ratio
 # between two runs measured apart then measures the host as well as the renderers.
 HOST_PROBES = {  # name: (key before the run, key after it, threshold)
     "cache": ("probeSeconds", "probeSecondsAfter", 0.15),
-    "memory": ("memoryProbeSeconds", "memoryProbeSecondsAfter", 0.15),
+    "memory": ("memoryProbeSeconds", "memoryProbeSecondsAfter", 0.25),
 }
 HOST_SLOW_MARK = "§"
 
@@ -172,8 +173,9 @@ def host_speed_note(runs):
     worst = ", ".join(f"{DISPLAY.get(r['algorithm'], r['algorithm'])} {r['dataset']} {r['size']} "
                       f"{host_slow_by(r)[0][0]:.2f}× ({host_slow_by(r)[0][1]})" for r in slow[:5])
     memory = sum(1 for r in probed if "memory" in r["hostSlowdown"])
+    above = " and ".join(f"{n} {t:.0%}" for n, (_, _, t) in HOST_PROBES.items())
     line = (f"{HOST_SLOW_MARK}: in {len(slow)} of the {len(probed)} probed runs a probe before or after the run "
-            f"took more than {HOST_PROBES['cache'][2]:.0%} longer than the median of that probe over these runs"
+            f"took longer than the median of that probe over these runs by more than its threshold ({above})"
             + (f" (slowest: {worst})" if slow else "")
             + ": the host served them slowly and their times are inflated beside the others'. Probes "
             f"(harness/cpu_choice.h): the CPU's cache probe on all {len(probed)}, the memory probe (since stop 20) "
