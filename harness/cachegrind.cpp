@@ -84,6 +84,7 @@ nlohmann::json parseCacheSimulatorOutput(const std::string& path) {
   ratio("DLmr", "Dr", "llReadMissRatio");
   ratio("D1mw", "Dw", "l1dWriteMissRatio");
   ratio("I1mr", "Ir", "l1iMissRatio");
+  ratio("Bcm", "Bc", "branchMispredictRatio");  // conditional branches (--branch-sim)
   return j;
 }
 
@@ -96,16 +97,20 @@ nlohmann::json runUnderCacheSimulator(const RunArgs& args, const std::string& sc
   // A fixed, documented hierarchy rather than the host's: this VM reports a 512 MB
   // direct-mapped L3, which would make every LL ratio meaningless.
   const std::vector<std::string> cacheModel = {"--I1=32768,8,64", "--D1=32768,8,64", "--LL=33554432,16,64"};
+  // Mispredicted branches too: on an unstructured mesh they, not instructions, separate a
+  // renderer's cost per step from a structured one's (VF-Ray 6.8 per step on SPX, 1.7 on the
+  // Blunt Fin at 512², stop 20). valgrind's predictor is simpler than the CPU's: a proxy.
+  const std::string branchModel = "--branch-sim=yes";
   std::vector<std::string> argv;
   const auto shim = std::filesystem::path(selfExecutable()).parent_path() / "libumvr_valgrind_shim.so";
   if (std::filesystem::exists(shim)) argv = {"/usr/bin/env", "LD_PRELOAD=" + shim.string()};
   argv.push_back(findValgrind());
   argv.insert(argv.end(), cacheModel.begin(), cacheModel.end());
   if (cacheSimulationRenderOnly())
-    argv.insert(argv.end(), {"--tool=callgrind", "--cache-sim=yes", "--instr-atstart=no",
+    argv.insert(argv.end(), {"--tool=callgrind", "--cache-sim=yes", branchModel, "--instr-atstart=no",
                              "--callgrind-out-file=" + simOut});
   else
-    argv.insert(argv.end(), {"--tool=cachegrind", "--cache-sim=yes", "--cachegrind-out-file=" + simOut});
+    argv.insert(argv.end(), {"--tool=cachegrind", "--cache-sim=yes", branchModel, "--cachegrind-out-file=" + simOut});
   argv.push_back(selfExecutable());
   for (const auto& a : toArgv(inner)) argv.push_back(a);
   const ChildResult r = runChild(argv, {}, log);
@@ -124,13 +129,17 @@ nlohmann::json runUnderCacheSimulator(const RunArgs& args, const std::string& sc
     result = nlohmann::json::parse(f);
     nlohmann::json sim = parseCacheSimulatorOutput(simOut);
     sim["simulated"] = true;
-    sim["tool"] = cacheSimulationRenderOnly() ? "valgrind --tool=callgrind --cache-sim=yes (cachegrind's simulator)"
-                                              : "valgrind --tool=cachegrind --cache-sim=yes";
+    sim["tool"] = cacheSimulationRenderOnly()
+                      ? "valgrind --tool=callgrind --cache-sim=yes --branch-sim=yes (cachegrind's simulators)"
+                      : "valgrind --tool=cachegrind --cache-sim=yes --branch-sim=yes";
     sim["scope"] = cacheSimulationRenderOnly() ? "render only (instrumentation switched on around each frame)"
                                                : "whole process (load, prepare and render)";
     sim["frames"] = args.repeat;
     sim["cacheModel"] = {{"I1", "32 KiB, 8-way, 64 B lines"}, {"D1", "32 KiB, 8-way, 64 B lines"},
                          {"LL", "32 MiB, 16-way, 64 B lines"}};
+    sim["branchModel"] =
+        "valgrind's: 16,384 two-bit counters indexed by address and recent history (conditional, Bc/Bcm), "
+        "a 512-entry target buffer (indirect, Bi/Bim); simpler than the CPU's predictor";
     result["simulatedCache"] = sim;
   } catch (const nlohmann::json::exception& e) {
     cleanup();

@@ -691,10 +691,12 @@ TEST(PerfCounters, ReportCarriesNumbersOnlyWhenAvailable) {
 
 TEST_F(HarnessTest, CacheSimulatorOutputIsParsed) {
   std::ofstream(path("cg.out")) << "version: 1\ndesc: D1 cache: 32768 B, 64 B, 8-way associative\n"
-                                   "events: Ir Dr Dw I1mr D1mr D1mw ILmr DLmr DLmw\nsummary: 0\n"
-                                   "totals: 1000 400 100 1 20 5 1 4 2\n";
+                                   "events: Ir Dr Dw I1mr D1mr D1mw ILmr DLmr DLmw Bc Bcm Bi Bim\nsummary: 0\n"
+                                   "totals: 1000 400 100 1 20 5 1 4 2 80 6 3 1\n";
   const json j = parseCacheSimulatorOutput(path("cg.out"));
   EXPECT_EQ(j["events"]["Dr"], 400);
+  EXPECT_EQ(j["events"]["Bim"], 1);
+  EXPECT_DOUBLE_EQ(j["branchMispredictRatio"].get<double>(), 6.0 / 80.0);
   EXPECT_DOUBLE_EQ(j["l1dReadMissRatio"].get<double>(), 20.0 / 400.0);
   EXPECT_DOUBLE_EQ(j["llReadMissRatio"].get<double>(), 4.0 / 400.0);
 }
@@ -712,6 +714,10 @@ TEST_F(HarnessTest, CachegrindRunIsLabelledSimulated) {
   EXPECT_TRUE(sim["simulated"].get<bool>());
   EXPECT_GT(sim["events"]["Dr"].get<std::uint64_t>(), 0u);
   EXPECT_LE(sim["events"]["D1mr"].get<std::uint64_t>(), sim["events"]["Dr"].get<std::uint64_t>());
+  // Branches are simulated too: some conditional ones, not all of them mispredicted.
+  EXPECT_GT(sim["events"]["Bc"].get<std::uint64_t>(), 0u);
+  EXPECT_LT(sim["events"]["Bcm"].get<std::uint64_t>(), sim["events"]["Bc"].get<std::uint64_t>());
+  EXPECT_GT(sim["branchMispredictRatio"].get<double>(), 0.0);
   EXPECT_TRUE(j["timingsUnderValgrind"].get<bool>());
   EXPECT_EQ(j["status"], "ok");
 }

@@ -170,7 +170,8 @@ def main():
                 ev = counted["simulatedCache"]["events"]
                 wall = statistics.median(j["renderSeconds"]["median"] for j in timed[(d, algo)])
                 rows.append((algo, first["displayName"], d, steps, *summary[algo], wall, cgSteps, ev["Ir"],
-                             ev.get("D1mr", 0) + ev.get("D1mw", 0), ev.get("DLmr", 0) + ev.get("DLmw", 0)))
+                             ev.get("D1mr", 0) + ev.get("D1mw", 0), ev.get("DLmr", 0) + ev.get("DLmw", 0),
+                             ev.get("Bcm")))
     c = context
     lines = [
         "# Per-step cost of every renderer (issue 11)", "",
@@ -179,7 +180,8 @@ def main():
         f"rounds that each ran every algorithm once, pinned to the CPU `umvr cpus` found fastest at the round's "
         f"start; × {rows[0][1] if rows else 'the first'}: the median of the rounds' own ratios (the host's speed "
         "drifts between minutes; within a round the algorithms share them). Instructions and simulated "
-        f"D1/LL misses (reads + writes; cache model in harness/cachegrind.cpp): the render alone under callgrind "
+        "D1/LL misses (reads + writes; cache model in harness/cachegrind.cpp) and mispredicted conditional "
+        "branches (valgrind's simple predictor, a proxy for the CPU's): the render alone under callgrind "
         f"(`umvr run --counters cachegrind`) at {cgSize}x{cgSize}"
         f"{' of the same view (the full size takes too long under callgrind), per step of that image' if cgSize != a.size else ''}"
         ", stable under load. Wall time is listed but is only meaningful on a quiet machine.", "",
@@ -188,12 +190,14 @@ def main():
         f"{c.get('build', 'portable')} build, {c['compiler']}, flags `{c['flags']}`, CPU {c['cpu']} "
         f"({c['hardwareThreads']} hardware threads), host {c['host']}.", "",
         f"| algorithm | dataset | cell steps | CPU ns/step | render CPU s | × {rows[0][1] if rows else 'first'} (CPU) "
-        "| render wall s | callgrind steps | instructions/step | D1 misses/step | LL misses/step |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "| render wall s | callgrind steps | instructions/step | D1 misses/step | LL misses/step "
+        "| mispredicts/step |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
-    for algo, name, d, steps, cpu, ratio, wall, cgSteps, ir, d1, ll in rows:
+    for algo, name, d, steps, cpu, ratio, wall, cgSteps, ir, d1, ll, bcm in rows:
         lines.append(f"| {name} | {d} | {steps} | {1e9 * cpu / steps:.1f} | {cpu:.3f} | {ratio:.2f} | {wall:.3f} "
-                     f"| {cgSteps} | {ir / cgSteps:.0f} | {d1 / cgSteps:.2f} | {ll / cgSteps:.3f} |")
+                     f"| {cgSteps} | {ir / cgSteps:.0f} | {d1 / cgSteps:.2f} | {ll / cgSteps:.3f} "
+                     f"| {'—' if bcm is None else f'{bcm / cgSteps:.2f}'} |")
     # Notes below the marker (targets, comparisons measured by other commands) survive a rerun.
     kept = ""
     if os.path.exists(a.out):
