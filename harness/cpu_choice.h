@@ -16,10 +16,11 @@ std::vector<int> allowedCpus();
 
 // What a probe exercises. Cache: dependent reads over 2 MiB with a floating-point chain beside
 // them (about 15 ms), the L2/L3 traffic of a renderer's cell walk. Memory: dependent reads of
-// one word per cache line in a random cycle through 64 MiB (about 20 ms), so nearly every read
+// one word per cache line in a random cycle through 64 MiB (about 25 ms), so nearly every read
 // misses every cache and the TLB, as the scattered lists of a large image do. A slow host
 // period can slow memory far more than compute: in one stretch ZSweep's 4096² cells ran up to
-// 38 % slow while the cache probe stayed within its noise (results/README.md).
+// 38 % slow while the cache probe stayed within its noise (stop 19). Neither catches every
+// slow period (results/perf.md, "Stop 20": frames 1.3-1.5x slower, the probes 1.11x and 1.06x).
 enum class ProbeKind { Cache, Memory };
 
 // Seconds a fixed probe of `kind` takes on each of `cpus`, the best of `tries`, measured by

@@ -24,7 +24,7 @@ void addCpusCommand(CLI::App& root, CommandList& commands) {
       "cpus",
       "Time a fixed probe on each allowed CPU alone and on all at once (the speedup this machine allows), and a "
       "memory probe alone (a host slow to serve memory)");
-  app->add_option("--tries", args->tries, "Probes per CPU, the best counted (about 15 ms each; the memory probe about 20 ms)")
+  app->add_option("--tries", args->tries, "Probes per CPU, the best counted (about 15 ms each; the memory probe about 25 ms)")
       ->check(CLI::Range(1, 1000));
   app->add_flag("--json", args->json, "Print one JSON object");
   commands.emplace_back(app, [args]() {
