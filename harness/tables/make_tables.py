@@ -10,6 +10,7 @@ import argparse
 import math
 import os
 import json
+import statistics
 from pathlib import Path
 
 from paper_io import PAPER_MACHINE, PAPER_NAME, load_paper, paper_ratio
@@ -127,11 +128,6 @@ def probe_seconds(j, before_key="probeSeconds", after_key="probeSecondsAfter"):
     return [t for t in before + after if t > 0]
 
 
-def median_of(values):
-    v = sorted(values)
-    return (v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])) if v else None
-
-
 def mark_host_speed(runs):
     """Set each run's "hostSlowdown": for each probe it has, its slowest time over the median of
     that probe over all the runs ({} where it has none)."""
@@ -140,7 +136,8 @@ def mark_host_speed(runs):
         r["hostSlowdown"] = {}
     for name, (before_key, after_key, _) in HOST_PROBES.items():
         probes = {id(r): probe_seconds(r["json"], before_key, after_key) for r in timed}
-        median = median_of(t for p in probes.values() for t in p)
+        every = [t for p in probes.values() for t in p]
+        median = statistics.median(every) if every else None
         for r in timed:
             p = probes[id(r)]
             if p and median:
