@@ -46,6 +46,34 @@ constexpr int kCacheSteps = 1 << 20;
 constexpr std::size_t kMemorySlots = std::size_t(1) << 24, kMemoryStride = 16;
 constexpr int kMemorySteps = 1 << 17;
 
+// The throughput probe: independent one-cycle integer chains and a branch taken by a fixed
+// 64-bit pattern, which the predictor learns, so that nothing waits on a latency and the loop
+// runs as fast as the core issues. The empty asm in one arm keeps the branch a branch (no
+// conditional move) and the loop scalar.
+constexpr int kThroughputSteps = 1 << 25;
+
+volatile std::uint64_t throughputSink;  // keeps the loop's result, so that it is computed
+
+double throughputOnce(std::uint64_t& state) {
+  constexpr std::uint64_t kPattern = 0xb5c3a7e1d2f49867ull;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::uint64_t a = state, b = ~state, d = 7, e = 11;
+  for (int i = 0; i < kThroughputSteps; ++i) {
+    const std::uint64_t u = std::uint64_t(i);
+    a += u;
+    b ^= u + 1;
+    if ((kPattern >> (u & 63)) & 1) {
+      d += a;
+      asm volatile("" : "+r"(d));
+    } else {
+      e ^= b;
+    }
+  }
+  state = a ^ b ^ d ^ e;
+  throughputSink = state;  // before the clock stops: a volatile store is not moved past the call
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 const std::vector<std::uint32_t>& memoryCycle() {
   static const std::vector<std::uint32_t> next = strideCycle(kMemorySlots, kMemoryStride);
   return next;
@@ -82,13 +110,16 @@ std::vector<std::uint32_t> strideCycle(std::size_t slots, std::size_t stride) {
 
 std::vector<double> probeCpus(const std::vector<int>& cpus, int tries, ProbeKind kind) {
   const bool memory = kind == ProbeKind::Memory;
-  const std::vector<std::uint32_t> cache = memory ? std::vector<std::uint32_t>() : strideCycle(kCacheSlots, 1);
+  const std::vector<std::uint32_t> cache =
+      kind == ProbeKind::Cache ? strideCycle(kCacheSlots, 1) : std::vector<std::uint32_t>();
   const std::vector<std::uint32_t>& next = memory ? memoryCycle() : cache;
   const int steps = memory ? kMemorySteps : kCacheSteps;
   std::uint32_t k = 0;
+  std::uint64_t state = 1;
   // The cache probe reads the same 2 MiB every try (from slot 0, as it always has); the memory
   // probe never comes back to a line soon.
   auto once = [&] {
+    if (kind == ProbeKind::Throughput) return throughputOnce(state);
     if (!memory) k = 0;
     return probeOnce(next, steps, k);
   };

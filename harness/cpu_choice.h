@@ -19,9 +19,14 @@ std::vector<int> allowedCpus();
 // one word per cache line in a random cycle through 64 MiB (about 25 ms), so nearly every read
 // misses every cache and the TLB, as the scattered lists of a large image do. A slow host
 // period can slow memory far more than compute: in one stretch ZSweep's 4096² cells ran up to
-// 38 % slow while the cache probe stayed within its noise (stop 19). Neither catches every
-// slow period (results/perf.md, "Stop 20": frames 1.3-1.5x slower, the probes 1.11x and 1.06x).
-enum class ProbeKind { Cache, Memory };
+// 38 % slow while the cache probe stayed within its noise (stop 19). Throughput: 2^25 turns of
+// an integer loop with a branch that follows a fixed 64-bit pattern (about 16 ms), bound by how
+// many instructions a cycle the core issues, not by any latency. It is the one that sees a core
+// shared with another tenant's busy hyperthread, which halves the issue rate and leaves
+// latencies alone: in such a stretch VF-Ray's frames ran 1.57-1.72x slow, a loop like this one
+// 2.2-2.5x, the cache probe 1.14-1.17x and the memory probe 1.04-1.08x (results/perf.md,
+// "Stop 20").
+enum class ProbeKind { Cache, Memory, Throughput };
 
 // Seconds a fixed probe of `kind` takes on each of `cpus`, the best of `tries`, measured by
 // pinning the calling thread to each in turn; its affinity is restored. A CPU it cannot run on

@@ -46,6 +46,14 @@ TEST(CpuChoice, MemoryProbeTimesEveryCpuAndRestoresTheAffinity) {
   expectATimePerAllowedCpu([](const std::vector<int>& cpus) { return probeCpus(cpus, 1, ProbeKind::Memory); }, -1);
 }
 
+// The throughput loop is not folded away or vectorised: 2^25 turns with a branch each take at
+// least a cycle apiece, over 5 ms at any clock below 6 GHz.
+TEST(CpuChoice, ThroughputProbeTimesEveryCpuAndRunsItsLoop) {
+  expectATimePerAllowedCpu([](const std::vector<int>& cpus) { return probeCpus(cpus, 1, ProbeKind::Throughput); },
+                           CPU_SETSIZE);
+  for (const double s : probeCpus(allowedCpus(), 1, ProbeKind::Throughput)) EXPECT_GT(s, 5e-3);
+}
+
 // The memory probe's cycle reads each stride-th slot once before it comes back to slot 0 (a
 // shorter cycle would stay in a cache and measure nothing), and never lands between them.
 TEST(CpuChoice, StrideCycleVisitsEveryStrideSlotOnce) {
@@ -91,7 +99,7 @@ TEST(CpuChoice, FastestSkipsCpusThatCouldNotBeProbed) {
 }
 
 // `umvr cpus --json`, which the scaling report reads: one time alone, one together and one of
-// the memory probe per allowed CPU, and their ceiling; a bad --tries is refused, naming the option.
+// the memory and throughput probes per allowed CPU, and their ceiling; a bad --tries is refused, naming the option.
 TEST(CpusCommand, JsonHasEveryAllowedCpuAloneAndTogether) {
   const std::string cmd = std::string("'") + UMVR_EXE + "' cpus --json --tries 1";
   FILE* pipe = ::popen(cmd.c_str(), "r");
@@ -106,10 +114,12 @@ TEST(CpusCommand, JsonHasEveryAllowedCpuAloneAndTogether) {
   ASSERT_EQ(j.at("aloneSeconds").size(), cpus.size());
   ASSERT_EQ(j.at("togetherSeconds").size(), cpus.size());
   ASSERT_EQ(j.at("memorySeconds").size(), cpus.size());
+  ASSERT_EQ(j.at("throughputSeconds").size(), cpus.size());
   for (std::size_t k = 0; k < cpus.size(); ++k) {
     EXPECT_GT(j["aloneSeconds"][k].get<double>(), 0.0);
     EXPECT_GT(j["togetherSeconds"][k].get<double>(), 0.0);
     EXPECT_GT(j["memorySeconds"][k].get<double>(), 0.0);
+    EXPECT_GT(j["throughputSeconds"][k].get<double>(), 0.0);
   }
   EXPECT_DOUBLE_EQ(j.at("ceiling").get<double>(), parallelCeiling(j["aloneSeconds"].get<std::vector<double>>(),
                                                                    j["togetherSeconds"].get<std::vector<double>>()));

@@ -371,7 +371,8 @@ std::string tableLine(const std::string& table, const std::string& prefix) {
 // Every CPU probe of a raw result set to `seconds`: a test's own busy machine must not decide
 // which runs the tables mark host-slow (§).
 void setProbes(nlohmann::json& result, double seconds) {
-  for (const char* probe : {"probeSeconds", "probeSecondsAfter", "memoryProbeSeconds", "memoryProbeSecondsAfter"})
+  for (const char* probe : {"probeSeconds", "probeSecondsAfter", "memoryProbeSeconds", "memoryProbeSecondsAfter",
+                            "throughputProbeSeconds", "throughputProbeSecondsAfter"})
     for (auto& t : result["cpuChoice"][probe]) t = seconds;
 }
 
@@ -509,6 +510,11 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredWhileTheHostWasSlow) {
       // memory probe within it marks nothing.
       if (std::string(algorithm) == "meray" && std::string(size) == "32") c["memoryProbeSecondsAfter"][0] = 0.013;
       if (std::string(algorithm) == "vfray" && std::string(size) == "16") c["memoryProbeSecondsAfter"][0] = 0.012;
+      // The throughput probe is read too: within its threshold it marks nothing, and far beyond
+      // it it is the slowdown a marked run is listed by.
+      if (std::string(algorithm) == "vfray" && std::string(size) == "16")
+        for (auto& t : c["throughputProbeSeconds"]) t = 0.012;  // 20 %: within its threshold (25 %)
+      if (std::string(algorithm) == "vfray" && std::string(size) == "32") c["throughputProbeSecondsAfter"][0] = 0.040;
       std::ofstream(p) << j.dump(2);
     }
   const Result r = makeSmokeTables(dir);
@@ -523,11 +529,13 @@ TEST(ScriptsOnResults, TimeTablesMarkRunsMeasuredWhileTheHostWasSlow) {
   const std::string line32 = tableLine(table3, "| cube | 32x32 | ");
   EXPECT_NE(line32.find("§"), line32.rfind("§")) << "VF-Ray's and ME-Ray's cells: " << line32;
   EXPECT_NE(table3.find("in 3 of the 4 probed runs a probe"), std::string::npos) << table3;
-  EXPECT_NE(table3.find("slowest: VF-Ray cube 32x32 3.00× (cache), ME-Ray cube 16x16 2.00× (cache), ME-Ray cube "
-                        "32x32 1.30× (memory)"),
+  EXPECT_NE(table3.find("slowest: VF-Ray cube 32x32 4.00× (throughput), ME-Ray cube 16x16 2.00× (cache), ME-Ray "
+                        "cube 32x32 1.30× (memory)"),
             std::string::npos)
       << table3;
-  EXPECT_NE(table3.find("the memory probe (since stop 20) on 4."), std::string::npos) << table3;
+  EXPECT_NE(table3.find("the memory probe (since stop 20) on 4, the throughput probe (since stop 21) on 4."),
+            std::string::npos)
+      << table3;
   EXPECT_NE(claims.find("cube 16x16 → 32x32: "), std::string::npos) << claims;
   EXPECT_NE(claims.find("§ host slow at 32x32"), std::string::npos) << claims;
   EXPECT_NE(claims.find("Steps with a run measured while the host was slow (§, results/table3.md): 1 of 1; no "

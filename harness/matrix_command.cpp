@@ -240,12 +240,14 @@ Outcome runMeasured(const MatrixConfig& c, RunArgs run, const std::string& resul
   // Probe the CPUs before every cell and the one it ran on after it, even where there is
   // none to choose: the probes' times are the record of how fast the host served the cell,
   // so the tables can flag the cells of a long matrix that ran while the host was slow. The
-  // cache probe picks the CPU; the memory probe records what it cannot see, a host slow to
-  // serve memory (harness/cpu_choice.h).
+  // cache probe picks the CPU; the memory and throughput probes record what it cannot see, a
+  // host slow to serve memory and a core shared with a busy neighbour (harness/cpu_choice.h:
+  // as a chooser the throughput probe did no better).
   const std::vector<int> cpus = allowedCpus();
   const std::vector<double> probe = probeCpus(cpus);
   json cpuChoice = {{"pinned", false}, {"cpus", cpus}, {"probeSeconds", probe},
-                    {"memoryProbeSeconds", probeCpus(cpus, 3, ProbeKind::Memory)}};
+                    {"memoryProbeSeconds", probeCpus(cpus, 3, ProbeKind::Memory)},
+                    {"throughputProbeSeconds", probeCpus(cpus, 3, ProbeKind::Throughput)}};
   if (c.pinFastestCpu && run.threads == 1 && cpus.size() > 1) {
     if (const int k = fastest(probe); k >= 0) {
       limits.cpu = cpus[std::size_t(k)];
@@ -258,6 +260,7 @@ Outcome runMeasured(const MatrixConfig& c, RunArgs run, const std::string& resul
   const std::vector<int> used = limits.cpu >= 0 ? std::vector<int>{limits.cpu} : cpus;
   cpuChoice["probeSecondsAfter"] = probeCpus(used);
   cpuChoice["memoryProbeSecondsAfter"] = probeCpus(used, 3, ProbeKind::Memory);
+  cpuChoice["throughputProbeSecondsAfter"] = probeCpus(used, 3, ProbeKind::Throughput);
   Outcome out;
   out.interrupted = r.interrupted;
   if (!r.ok()) out.diskFull = diskFullLine(r.outputTail);

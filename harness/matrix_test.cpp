@@ -590,11 +590,13 @@ TEST_F(HarnessTest, TinyMatrixWritesEveryFieldAndARerunSkipsDoneCells) {
     const std::vector<int> cpus = allowedCpus();
     ASSERT_EQ(j["cpuChoice"]["pinned"].get<bool>(), cpus.size() > 1) << j["cpuChoice"].dump();
     // The host's speed before and after the cell is recorded either way (the tables' drift flag).
-    // The host's speed at memory is recorded beside it, for the same CPUs.
+    // The host's speed at memory and at issuing instructions is recorded beside it, for the
+    // same CPUs.
     const std::vector<double> probe = j["cpuChoice"]["probeSeconds"].get<std::vector<double>>();
     ASSERT_EQ(probe.size(), cpus.size());
     for (double s : probe) EXPECT_GT(s, 0.0);
-    for (const char* key : {"probeSecondsAfter", "memoryProbeSecondsAfter", "memoryProbeSeconds"}) {
+    for (const char* key : {"probeSecondsAfter", "memoryProbeSecondsAfter", "memoryProbeSeconds",
+                            "throughputProbeSeconds", "throughputProbeSecondsAfter"}) {
       const std::vector<double> t = j["cpuChoice"][key].get<std::vector<double>>();
       const bool after = std::string(key).find("After") != std::string::npos;
       ASSERT_EQ(t.size(), after && cpus.size() > 1 ? 1u : cpus.size()) << key;

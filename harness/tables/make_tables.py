@@ -103,22 +103,30 @@ def contended_note(runs):
 
 # A run was measured while the host was slow when a probe around it (harness/cpu_choice.h:
 # before the run and after it, on the CPU it ran on; `cpuChoice` in the raw result) took more
-# than its threshold longer than the median of that probe over all the runs in the table. Two
-# probes: the cache probe (2 MiB; it varies by about ±7 % on a quiet host) and, since stop 20,
-# the memory probe (64 MiB, a cache and TLB miss a read), which sees a host slow to serve memory
-# that the cache probe does not. The memory probe is noisier: over 46 probes on a quiet host
-# (stop 20, CPU 1, 10 minutes) it ranged 0.91-1.16x its median, the cache probe 0.96-1.16x. Across a matrix of hours the host's speed drifts, and a ratio
-# between two runs measured apart then measures the host as well as the renderers.
+# than its threshold longer than the median of that probe over all the runs in the table. Three
+# probes: the cache probe (2 MiB; it varies by about ±7 % on a quiet host); since stop 20 the
+# memory probe (64 MiB, a cache and TLB miss a read), which sees a host slow to serve memory that
+# the cache probe does not; since stop 21 the throughput probe (an integer loop bound by the
+# issue rate), which sees a core shared with a busy neighbour. The memory probe is noisier: over
+# 46 probes on a quiet host (stop 20, CPU 1, 10 minutes) it ranged 0.91-1.16x its median, the
+# cache probe 0.96-1.16x. The throughput probe is the one that follows the frames (stop 21: 406
+# probe-and-frame samples alternating CPUs 0 and 1 over 10 minutes; results/perf.md, "Stop 21"):
+# beside quiet frames it took 0.95-1.17x its median, beside frames 1.3x slow or more (1.57x in
+# the median) it took 1.59-1.62x in the median, the cache probe 1.25x and the memory probe 1.12x.
+# Across a matrix of hours the host's speed drifts, and a ratio between two runs measured apart
+# then measures the host as well as the renderers.
 HOST_PROBES = {  # name: (key before the run, key after it, threshold)
     "cache": ("probeSeconds", "probeSecondsAfter", 0.15),
     "memory": ("memoryProbeSeconds", "memoryProbeSecondsAfter", 0.25),
+    "throughput": ("throughputProbeSeconds", "throughputProbeSecondsAfter", 0.25),
 }
 HOST_SLOW_MARK = "§"
 
 
 def probe_seconds(j, before_key="probeSeconds", after_key="probeSecondsAfter"):
     """One probe's times on the CPU(s) the run used, before and after it; [] for a run made
-    before the matrix recorded that probe for every cell (cache: stop 15; memory: stop 20)."""
+    before the matrix recorded that probe for every cell (cache: stop 15; memory: stop 20;
+    throughput: stop 21)."""
     c = j.get("cpuChoice", {})
     cpus, before, after = c.get("cpus", []), c.get(before_key, []), c.get(after_key, [])
     if not before or len(before) != len(cpus) or not after:
@@ -170,13 +178,14 @@ def host_speed_note(runs):
     worst = ", ".join(f"{DISPLAY.get(r['algorithm'], r['algorithm'])} {r['dataset']} {r['size']} "
                       f"{host_slow_by(r)[0][0]:.2f}× ({host_slow_by(r)[0][1]})" for r in slow[:5])
     memory = sum(1 for r in probed if "memory" in r["hostSlowdown"])
+    throughput = sum(1 for r in probed if "throughput" in r["hostSlowdown"])
     above = " and ".join(f"{n} {t:.0%}" for n, (_, _, t) in HOST_PROBES.items())
     line = (f"{HOST_SLOW_MARK}: in {len(slow)} of the {len(probed)} probed runs a probe before or after the run "
             f"took longer than the median of that probe over these runs by more than its threshold ({above})"
             + (f" (slowest: {worst})" if slow else "")
             + ": the host served them slowly and their times are inflated beside the others'. Probes "
             f"(harness/cpu_choice.h): the CPU's cache probe on all {len(probed)}, the memory probe (since stop 20) "
-            f"on {memory}.")
+            f"on {memory}, the throughput probe (since stop 21) on {throughput}.")
     if len(probed) < len(timed):
         line += f" {len(timed) - len(probed)} runs were made before every cell was probed and are not flagged."
     return ["", line]
