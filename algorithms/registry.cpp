@@ -53,8 +53,10 @@ const std::vector<AlgorithmEntry>& algorithms() {
       // shared coverage's per-box edge set-up, the depth rounding and the unit shifts without
       // libm or memmove calls (bit-identical images; 5 % fewer instructions a step). The shared
       // coverage moved the ray casters' counts by 0.1 % or less (they scan only boundary faces
-      // with it), so their revisions stand.
-      {"zsweep", "ZSweep", "sweep-plane cell projection (Farias, Mitchell, Silva 2000)", makeZSweep, 5},
+      // with it), so their revisions stand. 6 (stop 21): the shared coverage's rows by selects
+      // instead of branches (bit-identical images; SPX 512² 12 % faster); the ray casters'
+      // frames moved within their noise, so again their revisions stand.
+      {"zsweep", "ZSweep", "sweep-plane cell projection (Farias, Mitchell, Silva 2000)", makeZSweep, 6},
 #endif
   };
   return table;

@@ -74,11 +74,6 @@ double throughputOnce(std::uint64_t& state) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-const std::vector<std::uint32_t>& memoryCycle() {
-  static const std::vector<std::uint32_t> next = strideCycle(kMemorySlots, kMemoryStride);
-  return next;
-}
-
 bool pinTo(int cpu) {
   if (cpu < 0 || cpu >= CPU_SETSIZE) return false;
   cpu_set_t one;
@@ -110,9 +105,12 @@ std::vector<std::uint32_t> strideCycle(std::size_t slots, std::size_t stride) {
 
 std::vector<double> probeCpus(const std::vector<int>& cpus, int tries, ProbeKind kind) {
   const bool memory = kind == ProbeKind::Memory;
-  const std::vector<std::uint32_t> cache =
-      kind == ProbeKind::Cache ? strideCycle(kCacheSlots, 1) : std::vector<std::uint32_t>();
-  const std::vector<std::uint32_t>& next = memory ? memoryCycle() : cache;
+  // Built for this call and freed at its end: a matrix forks a cell's child after the probes,
+  // and the child's peak RSS counts whatever the parent holds resident then (harness/
+  // matrix_test.cpp, ChildPeakRssIsNotWhatTheParentHeld).
+  const std::vector<std::uint32_t> next = kind == ProbeKind::Cache    ? strideCycle(kCacheSlots, 1)
+                                          : kind == ProbeKind::Memory ? strideCycle(kMemorySlots, kMemoryStride)
+                                                                      : std::vector<std::uint32_t>();
   const int steps = memory ? kMemorySteps : kCacheSteps;
   std::uint32_t k = 0;
   std::uint64_t state = 1;

@@ -35,7 +35,7 @@ std::vector<double> probeCpus(const std::vector<int>& cpus, int tries = 3, Probe
 
 // The memory probe's cycle: next[k] is the slot read after slot k, for every `stride`-th slot
 // of `slots` (the others are 0); from slot 0 it visits each of them once before it returns.
-// Built once per process (64 MiB with the probe's sizes); exposed for its test.
+// Built for each probe call and freed after it (64 MiB with the probe's sizes); exposed for its test.
 std::vector<std::uint32_t> strideCycle(std::size_t slots, std::size_t stride);
 
 // Seconds the same probe takes on each of `cpus` when all of them run it at once (one thread

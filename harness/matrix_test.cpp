@@ -164,6 +164,33 @@ TEST_F(HarnessTest, KnownAllocationSeenByWait4RssAndHeapCounter) {
   EXPECT_EQ(j["heap"]["structures"]["selftest"]["peakBytes"].get<std::uint64_t>(), bytes);
 }
 
+// A forked child maps what its parent holds resident until it execs, and exec keeps that
+// copy's high-water mark in the child's ru_maxrss: a parent holding a large buffer lifts the
+// peak of every child it starts. The memory probe's 64 MiB cycle (cpu_choice.h), kept alive
+// across cells at stop 20, put every matrix cell's peak at 69 MB or more (ZSweep Blunt 512²:
+// 56 MB on its own). So the probe frees its cycle, and a cell measured after it reads its own
+// peak. A peak the parent had and no longer holds does not pass on.
+TEST_F(HarnessTest, ChildPeakRssIsNotWhatTheParentHeld) {
+  const auto residentBytes = [] {
+    std::ifstream statm("/proc/self/statm");
+    std::uint64_t size = 0, resident = 0;
+    statm >> size >> resident;
+    return resident * std::uint64_t(::sysconf(_SC_PAGESIZE));
+  };
+  const std::uint64_t before = residentBytes();
+  probeCpus(allowedCpus(), 1, ProbeKind::Memory);
+  EXPECT_LT(residentBytes(), before + (16u << 20)) << "the probe's cycle is still resident";
+  const std::size_t bytes = 256u << 20;
+  void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(p, MAP_FAILED);
+  for (std::size_t i = 0; i < bytes; i += 4096) static_cast<volatile char*>(p)[i] = 1;
+  ::munmap(p, bytes);
+  ASSERT_GT(selfPeakRssBytes(), bytes);
+  const ChildResult r = umvr({"run", "--mesh", "builtin:cube-2-tet5", "--load-only", "--out", path("small.json")});
+  ASSERT_TRUE(r.ok()) << r.outputTail;
+  EXPECT_LT(r.peakRssBytes, std::uint64_t(48) << 20) << "the child's peak carries the parent's";
+}
+
 TEST_F(HarnessTest, CrashAndTimeoutAreRecordedAsFailedAndTheMatrixGoesOn) {
   const std::string config = writeConfig({{"name", "fail"},
                                           {"algorithms", {"reference"}},

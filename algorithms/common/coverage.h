@@ -12,6 +12,14 @@
 // the slopes, the box's bounds as doubles, and each edge's error bound for the whole box,
 // which is at least every row's own bound (the same formula on upper bounds of |x|, |q| and
 // |dv|, all roundings monotone). A row then costs each edge a product, a sum and a floor.
+//
+// A row takes one of two paths with the same decisions. The plain path (spans) serves every
+// face whose edges all have a small box bound, one of them possibly horizontal: it computes all
+// three crossings and the run's ends with max, min and masks, and branches only on whether a
+// pixel needs the exact test, which is rare. The general path (spansGeneral) serves the rest:
+// the rows along a horizontal edge and the edges whose crossing has no small bound over the
+// box. On the large meshes most rows are the first or last of a small face, so whether a row
+// is covered, and where, is at random to a branch predictor (results/perf.md, "Stop 21").
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -107,9 +115,20 @@ class TriangleCoverage {
     double slope[3], bound[3];
     std::uint8_t kind[3];
     bool lower[3];
+    // The plain path of spans(), taken when every edge but at most one horizontal one crosses
+    // each row at a point its box bound covers. Per edge: the slope and bound it uses (for
+    // the horizontal edge 0 and -1, which give a crossing no centre can lie within) and what
+    // is added to the crossing's bounds so that one max and one min keep lo and hi (0 on the
+    // edge's own side, ∓infinity on the other; both infinite for the horizontal edge). The
+    // horizontal edge's row, and whether the inside lies above it.
+    bool plain, horizontal, insideAbove;
+    double horizontalV;
+    double plainSlope[3], plainBound[3], loAdd[3], hiAdd[3];
   };
   // Row j of the box e was set up for (inline, below).
   RowSpans spans(const Edges& e, int j) const;
+  // The same by the general path: any edge, the rows along a horizontal edge.
+  RowSpans spansGeneral(const Edges& e, int j) const;
 
  private:
   std::uint32_t id_[3];
@@ -121,8 +140,56 @@ inline TriangleCoverage::TriangleCoverage(std::uint32_t ia, P2 a, std::uint32_t 
                                           int area)
     : id_{ia, ib, ic}, p_{a, b, c}, area_(area) {}
 
-// Inline: it runs once per row of every projected face.
+// Inline: it runs once per row of every projected face. Nearly every row takes the plain path,
+// which makes the general path's decisions with selects instead of branches: whether a
+// projected face covers a row, and where its edges cross it, is at random to a predictor (on
+// SPX the general path's branches were half of ZSweep's mispredicts).
 inline TriangleCoverage::RowSpans TriangleCoverage::spans(const Edges& e, int j) const {
+  using namespace coverage_detail;
+  const double v = double(j) + 0.5;
+  if (!e.plain || (e.horizontal && v == e.horizontalV)) return spansGeneral(e, j);
+  const int i0 = e.i0, i1 = e.i1;
+  // A row on the outer side of the horizontal edge is not covered (its tests still stand).
+  const bool outside = e.horizontal && (v > e.horizontalV) != e.insideAbove;
+  double lo = -INFINITY, hi = INFINITY;
+  Span tests[3];
+  int testCount = 0;
+  for (int k = 0; k < 3; ++k) {
+    const P2 s = p_[k];
+    const double dv = v - s.v, q = e.plainSlope[k] * dv, x = s.u + q;
+    const double xLo = x - e.plainBound[k], xHi = x + e.plainBound[k];
+    lo = std::max(lo, xHi + e.loAdd[k]);
+    hi = std::min(hi, xLo + e.hiAdd[k]);
+    // The one centre that may lie within the bound (as in spansGeneral), kept when it does.
+    const int n = floorInt(std::min(std::max(x, e.uBefore), e.uAfter));
+    const double centre = double(n) + 0.5;
+    tests[testCount] = {n, n, true};
+    testCount += (x > e.uBefore) & (x < e.uAfter) & (n >= i0) & (n <= i1) & (centre >= xLo) & (centre <= xHi);
+  }
+  // The first centre above lo and the last below hi, compared exactly as in spansGeneral;
+  // clamped to the box first (a bound beyond it leaves the run's end at the box's, or the run
+  // empty).
+  const double loC = std::min(std::max(lo, e.uBefore), e.uAfter), hiC = std::min(std::max(hi, e.uBefore), e.uAfter);
+  const int n0 = floorInt(loC), n1 = floorInt(hiC);
+  const int c0 = std::max(i0, n0 + int(double(n0) + 0.5 <= loC));
+  const int c1 = outside ? i0 - 1 : std::min(i1, n1 - int(double(n1) + 0.5 >= hiC));
+  RowSpans out;
+  if (testCount == 0) {
+    out.span[0] = {c0, c1, false};
+    out.count = int(c0 <= c1);
+    return out;
+  }
+  sortByStart(tests, testCount);
+  for (int k = 0; k < testCount; ++k)
+    if (out.count == 0 || tests[k].i0 != out.span[out.count - 1].i0) out.span[out.count++] = tests[k];
+  if (c0 <= c1) {
+    out.span[out.count++] = {c0, c1, false};
+    sortByStart(out.span, out.count);
+  }
+  return out;
+}
+
+inline TriangleCoverage::RowSpans TriangleCoverage::spansGeneral(const Edges& e, int j) const {
   using namespace coverage_detail;
   const int i0 = e.i0, i1 = e.i1;
   const double v = double(j) + 0.5;

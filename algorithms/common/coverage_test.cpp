@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <utility>
@@ -103,6 +104,49 @@ TEST(TriangleCoverage, SameAsThePredicateOnSliversAndExtremeCoordinates) {
   }
   EXPECT_GT(seen.triangles, 5000);
   EXPECT_GT(seen.covered, 2000);
+}
+
+// Faces of a pixel or a few, as most are at 512² on the large meshes, scanned over their own
+// pixel box or a box that cuts them (a band or tile): the run's ends at the box's edges, rows
+// the face misses, and crossings next to a centre, on the plain path and the general one.
+TEST(TriangleCoverage, SameAsThePredicateOnSmallFacesInTheirBoxes) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> where(2.0, 40.0), size(-3.0, 3.0), unit(0.0, 1.0);
+  std::uniform_int_distribution<int> cut(-2, 2);
+  Compared seen;
+  int plain = 0, plainHorizontal = 0, general = 0;
+  for (int n = 0; n < 20000; ++n) {
+    P2 a{where(rng), where(rng)};
+    // Every fourth face has a vertex on a pixel centre's row or column, or an edge through one.
+    P2 b{a.u + size(rng), a.v + size(rng)}, c{a.u + size(rng), a.v + size(rng)};
+    if (n % 4 == 1) b.u = std::floor(b.u) + 0.5;
+    if (n % 4 == 2) c = {2 * b.u - a.u, 2 * b.v - a.v};
+    if (n % 4 == 3) c.v = std::floor(c.v) + 0.5 + (unit(rng) < 0.5 ? 1e-15 : 0.0);
+    // And every eighth a horizontal edge (the general path), half of them along a centres' row.
+    if (n % 8 == 3) a.v = c.v;
+    if (n % 8 == 7) a.v = c.v = std::floor(c.v) + 0.5;
+    // And every sixteenth an edge so nearly horizontal that its crossing cannot be bounded
+    // over the box: the general path for every row.
+    if (n % 16 == 5) c.v = a.v + 1e-15 * (1 + std::abs(a.v));
+    const Tri t{{std::uint32_t(n % 7), std::uint32_t(n % 7 + 7), std::uint32_t(n % 5 + 20)}, {a, b, c}};
+    PixelRange box;
+    if (!pixelRange(std::min({a.u, b.u, c.u}), std::max({a.u, b.u, c.u}), std::min({a.v, b.v, c.v}),
+                    std::max({a.v, b.v, c.v}), 48, 48, box))
+      continue;
+    if (n % 3 == 0) box = {box.i0 + cut(rng), box.i1 + cut(rng), box.j0 + cut(rng), box.j1 + cut(rng)};
+    if (box.i0 > box.i1 || box.j0 > box.j1) continue;
+    const int area = orient2dSign(a, b, c);
+    if (area != 0) {
+      const TriangleCoverage::Edges e(TriangleCoverage(0, a, 1, b, 2, c, area), box);
+      plain += e.plain && !e.horizontal, plainHorizontal += e.plain && e.horizontal, general += !e.plain;
+    }
+    expectSameAsBruteForce(t, box, seen);
+  }
+  EXPECT_GT(seen.triangles, 15000);
+  EXPECT_GT(seen.covered, 8000);
+  EXPECT_GT(plain, 8000);
+  EXPECT_GT(plainHorizontal, 1000);
+  EXPECT_GT(general, 500);
 }
 
 TEST(TriangleCoverage, KeepFiltersBeforeTheExactTest) {
