@@ -171,12 +171,21 @@ TEST_F(HarnessTest, KnownAllocationSeenByWait4RssAndHeapCounter) {
 // 56 MB on its own). So the probe frees its cycle, and a cell measured after it reads its own
 // peak. A peak the parent had and no longer holds does not pass on.
 TEST_F(HarnessTest, ChildPeakRssIsNotWhatTheParentHeld) {
+#if UMVR_SANITIZED
+  GTEST_SKIP() << "AddressSanitizer keeps freed memory resident in its quarantine, so here the parent does hold it";
+#endif
   const auto residentBytes = [] {
     std::ifstream statm("/proc/self/statm");
     std::uint64_t size = 0, resident = 0;
     statm >> size >> resident;
     return resident * std::uint64_t(::sysconf(_SC_PAGESIZE));
   };
+  auto childPeak = [&](const std::string& out) {
+    const ChildResult r = umvr({"run", "--mesh", "builtin:cube-2-tet5", "--load-only", "--out", path(out)});
+    EXPECT_TRUE(r.ok()) << r.outputTail;
+    return r.peakRssBytes;
+  };
+  const std::uint64_t alone = childPeak("alone.json");
   const std::uint64_t before = residentBytes();
   probeCpus(allowedCpus(), 1, ProbeKind::Memory);
   EXPECT_LT(residentBytes(), before + (16u << 20)) << "the probe's cycle is still resident";
@@ -186,9 +195,7 @@ TEST_F(HarnessTest, ChildPeakRssIsNotWhatTheParentHeld) {
   for (std::size_t i = 0; i < bytes; i += 4096) static_cast<volatile char*>(p)[i] = 1;
   ::munmap(p, bytes);
   ASSERT_GT(selfPeakRssBytes(), bytes);
-  const ChildResult r = umvr({"run", "--mesh", "builtin:cube-2-tet5", "--load-only", "--out", path("small.json")});
-  ASSERT_TRUE(r.ok()) << r.outputTail;
-  EXPECT_LT(r.peakRssBytes, std::uint64_t(48) << 20) << "the child's peak carries the parent's";
+  EXPECT_LT(childPeak("after.json"), alone + (16u << 20)) << "the child's peak carries the parent's";
 }
 
 TEST_F(HarnessTest, CrashAndTimeoutAreRecordedAsFailedAndTheMatrixGoesOn) {
