@@ -23,9 +23,8 @@ std::vector<int> allowedCpus();
 // an integer loop with a branch that follows a fixed 64-bit pattern (about 16 ms), bound by how
 // many instructions a cycle the core issues, not by any latency. It is the one that sees a core
 // shared with another tenant's busy hyperthread, which halves the issue rate and leaves
-// latencies alone: in such a stretch VF-Ray's frames ran 1.57-1.72x slow, a loop like this one
-// 2.2-2.5x, the cache probe 1.14-1.17x and the memory probe 1.04-1.08x (results/perf.md,
-// "Stop 20").
+// latencies alone: in such a stretch VF-Ray's frames ran 1.55x slow, this probe 1.60x, the
+// cache probe 1.29x and the memory probe 1.05x (results/perf.md, "Stop 21").
 enum class ProbeKind { Cache, Memory, Throughput };
 
 // Seconds a fixed probe of `kind` takes on each of `cpus`, the best of `tries`, measured by

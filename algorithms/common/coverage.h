@@ -129,6 +129,10 @@ class TriangleCoverage {
   RowSpans spans(const Edges& e, int j) const;
   // The same by the general path: any edge, the rows along a horizontal edge.
   RowSpans spansGeneral(const Edges& e, int j) const;
+  // Both paths' end: the test pixels sorted, each once (two edges may test the same pixel,
+  // next to a vertex), then the covered run c0..c1 where it is not empty, in its place.
+  static RowSpans testRuns(Span* tests, int testCount);
+  static void addCoveredRun(RowSpans& out, int c0, int c1);
 
  private:
   std::uint32_t id_[3];
@@ -139,6 +143,20 @@ class TriangleCoverage {
 inline TriangleCoverage::TriangleCoverage(std::uint32_t ia, P2 a, std::uint32_t ib, P2 b, std::uint32_t ic, P2 c,
                                           int area)
     : id_{ia, ib, ic}, p_{a, b, c}, area_(area) {}
+
+inline TriangleCoverage::RowSpans TriangleCoverage::testRuns(Span* tests, int testCount) {
+  RowSpans out;
+  coverage_detail::sortByStart(tests, testCount);
+  for (int k = 0; k < testCount; ++k)
+    if (out.count == 0 || tests[k].i0 != out.span[out.count - 1].i0) out.span[out.count++] = tests[k];
+  return out;
+}
+
+inline void TriangleCoverage::addCoveredRun(RowSpans& out, int c0, int c1) {
+  if (c0 > c1) return;
+  out.span[out.count++] = {c0, c1, false};
+  coverage_detail::sortByStart(out.span, out.count);
+}
 
 // Inline: it runs once per row of every projected face. Nearly every row takes the plain path,
 // which makes the general path's decisions with selects instead of branches: whether a
@@ -173,19 +191,14 @@ inline TriangleCoverage::RowSpans TriangleCoverage::spans(const Edges& e, int j)
   const int n0 = floorInt(loC), n1 = floorInt(hiC);
   const int c0 = std::max(i0, n0 + int(double(n0) + 0.5 <= loC));
   const int c1 = outside ? i0 - 1 : std::min(i1, n1 - int(double(n1) + 0.5 >= hiC));
-  RowSpans out;
-  if (testCount == 0) {
+  if (testCount == 0) {  // nearly always: the run alone, without a branch on its emptiness
+    RowSpans out;
     out.span[0] = {c0, c1, false};
     out.count = int(c0 <= c1);
     return out;
   }
-  sortByStart(tests, testCount);
-  for (int k = 0; k < testCount; ++k)
-    if (out.count == 0 || tests[k].i0 != out.span[out.count - 1].i0) out.span[out.count++] = tests[k];
-  if (c0 <= c1) {
-    out.span[out.count++] = {c0, c1, false};
-    sortByStart(out.span, out.count);
-  }
+  RowSpans out = testRuns(tests, testCount);
+  addCoveredRun(out, c0, c1);
   return out;
 }
 
@@ -229,10 +242,7 @@ inline TriangleCoverage::RowSpans TriangleCoverage::spansGeneral(const Edges& e,
   }
   // The covered run lies strictly beyond every bound, so no test pixel is in it; two edges may
   // test the same pixel (next to a vertex): once is enough.
-  RowSpans out;
-  sortByStart(tests, testCount);
-  for (int k = 0; k < testCount; ++k)
-    if (out.count == 0 || tests[k].i0 != out.span[out.count - 1].i0) out.span[out.count++] = tests[k];
+  RowSpans out = testRuns(tests, testCount);
   if (covered) {
     // The first centre above lo and the last below hi, compared exactly.
     int c0 = i0, c1 = i1;
@@ -246,10 +256,7 @@ inline TriangleCoverage::RowSpans TriangleCoverage::spansGeneral(const Edges& e,
       const int n = floorInt(hi);
       c1 = double(n) + 0.5 < hi ? n : n - 1;
     }
-    if (c0 <= c1) {
-      out.span[out.count++] = {c0, c1, false};
-      sortByStart(out.span, out.count);
-    }
+    addCoveredRun(out, c0, c1);
   }
   return out;
 }
