@@ -445,6 +445,55 @@ TEST(ScriptsOnResults, TablesShowThePaperBesideOurs) {
   EXPECT_NE(cache.find("near 0%"), std::string::npos) << cache;
 }
 
+// A matrix's option sets give an algorithm's variant a column of its own in the tables beside
+// the paper's configuration, its ratio to VF-Ray from its own result (the memory table, since
+// heap bytes do not vary between runs), and rows of its own in its README's measured section.
+TEST(ScriptsOnResults, TablesGiveAVariantItsOwnColumn) {
+  if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  if (!fs::exists(umvrBinary())) GTEST_SKIP() << "umvr not built at " << umvrBinary();
+  const fs::path dir = fs::temp_directory_path() / ("umvr-variant-tables-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "smoke.json")
+      << R"({"name": "smoke", "algorithms": ["vfray", "zsweep"], "datasets": [{"name": "cube", "mesh": )"
+      << R"("builtin:cube-4-tet5"}], "sizes": [16], "repeat": 1, "timeLimitSeconds": 120, )"
+      << R"("options": {"zsweep": [[], ["bandPixels=64"]]}})";
+  const Result m = runShell(umvrBinary().string() + " matrix " + (dir / "smoke.json").string() + " --raw-dir " +
+                            (dir / "raw").string() + " --manifest " + (dir / "none.json").string());
+  ASSERT_EQ(m.status, 0) << m.output;
+  const Result r = makeSmokeTables(dir);
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto heap = [&](const std::string& file) {
+    std::ifstream in(dir / "raw" / "smoke" / file);
+    return nlohmann::json::parse(in)["heap"]["peakBytes"].get<double>();
+  };
+  const double vfray = heap("vfray/cube/16.json"), whole = heap("zsweep/cube/16.json"),
+               banded = heap("zsweep/cube/16-bandPixels-64.json");
+  // The README sections too: the variant's rows beside the default's, and no options column
+  // for an algorithm without variants.
+  for (const char* algo : {"vfray", "zsweep"}) {
+    fs::create_directories(dir / "algos" / algo);
+    std::ofstream(dir / "algos" / algo / "README.md") << "# " << algo << "\n";
+  }
+  const Result readmes = runShell("/usr/bin/python3 " + (sourceDir() / "harness/tables/readme_tables.py").string() +
+                                  " --algorithms-dir " + (dir / "algos").string() + " --raw " +
+                                  (dir / "raw" / "smoke").string());
+  ASSERT_EQ(readmes.status, 0) << readmes.output;
+  const std::string zsweepReadme = readText(dir / "algos" / "zsweep" / "README.md"),
+                    vfrayReadme = readText(dir / "algos" / "vfray" / "README.md");
+  const std::string table2 = readText(dir / "out" / "table2.md"), table3 = readText(dir / "out" / "table3.md");
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  EXPECT_NE(zsweepReadme.find("| cube | 16² | default | "), std::string::npos) << zsweepReadme;
+  EXPECT_NE(zsweepReadme.find("| cube | 16² | bandPixels=64 | "), std::string::npos) << zsweepReadme;
+  EXPECT_NE(vfrayReadme.find("| dataset | image | render wall s |"), std::string::npos) << vfrayReadme;
+  const std::string header = "| Dataset | Image | VF-Ray (MB) | ZSweep (% of VF-Ray) | ZSweep (bandPixels=64) (% of VF-Ray) |";
+  EXPECT_NE(table2.find(header), std::string::npos) << table2;
+  EXPECT_NE(table3.find("| ZSweep (% of VF-Ray) | ZSweep (bandPixels=64) (% of VF-Ray) |"), std::string::npos) << table3;
+  char expected[128];
+  std::snprintf(expected, sizeof expected, "| %.0f%% | %.0f%% |", 100 * whole / vfray, 100 * banded / vfray);
+  EXPECT_NE(tableLine(table2, "| cube | 16x16 | ").find(expected), std::string::npos) << expected << "\n" << table2;
+}
+
 // A run whose frames waited while another process held their CPU is marked in the time tables,
 // with a note that says how to measure it again; the memory table is not marked (sharing a
 // CPU does not change it).

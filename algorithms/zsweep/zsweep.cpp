@@ -43,8 +43,8 @@
 //    ahead: the same lists in the same order, read a cache line at a time.
 //  - Orthographic views only, double precision; faces are triangles (a hex quad split along
 //    the diagonal through its smallest vertex id, ARCHITECTURE.md §2).
-//  - Bands and threads (not in the paper): bands=N or --threads N cut the image into bands
-//    of rows; each band sweeps every vertex in the shared order and projects only into its own
+//  - Bands and threads (not in the paper): bands=N, bandPixels=N or --threads N cut the image
+//    into bands of rows; each band sweeps every vertex in the shared order and projects only into its own
 //    pixels, with its own pixel lists (README.md, Bands and threads). The default on one
 //    thread is one band: the paper's sweep.
 #include "zsweep.h"
@@ -55,6 +55,7 @@
 
 #include "../common/cell_topology.h"
 #include "../common/coverage.h"
+#include "../common/error.h"
 #include "../common/parallel.h"
 #include "../common/predicates.h"
 
@@ -214,13 +215,15 @@ void ZSweepRenderer::render(const View& view, const Integrator& integrator, Imag
   Frame& fr = *frame_;
   projectVertices<double>(camera, *mesh_, fr.viewVertices);
   sortVertices();
-  // Bands of whole rows, swept one after the other on one thread (bands=N: a band's lists
-  // stay in cache) or handed to threads, a few per thread for balance: each band sweeps every
-  // vertex in the shared order and projects only into its own pixels, so a pixel's units,
-  // flushes and colour are the same whatever the band.
+  // Bands of whole rows, swept one after the other on one thread (bands=N, or bandPixels=N:
+  // as many rows as N pixels fill, so that a band's lists stay near the core at every image
+  // size) or handed to threads, a few per thread for balance: each band sweeps every vertex in
+  // the shared order and projects only into its own pixels, so a pixel's units, flushes and
+  // colour are the same whatever the band.
   const int bands = bands_ > 0 ? bands_ : (cutThreads() > 1 ? 4 * cutThreads() : 1);
+  const int bandHeight = bandPixels_ > 0 ? std::clamp(bandPixels_ / width, 1, height) : (height + bands - 1) / bands;
   const TileGrid grid =
-      bands > 1 ? TileGrid(width, height, width, (height + bands - 1) / bands) : TileGrid::whole(width, height);
+      bandHeight < height ? TileGrid(width, height, width, bandHeight) : TileGrid::whole(width, height);
   const int threadCount = threadsFor(share().count(grid.count()), threads());
   const bool alone = grid.count() == 1;
   if (alone) fr.faceProjected.assign(faces_->faces().size(), 0);
@@ -251,6 +254,7 @@ void ZSweepRenderer::render(const View& view, const Integrator& integrator, Imag
   stats.extra["maxPixelList"] = std::max(stats.extra["maxPixelList"], double(all.maxLength));
   stats.extra["flushes"] += double(all.flushes);
   stats.extra["peakPixelListBytes"] = std::max(stats.extra["peakPixelListBytes"], double(all.peakListBytes));
+  stats.extra["bands"] = double(grid.count());
 
   const std::uint64_t frameBytes =
       capacityBytes(fr.viewVertices) + capacityBytes(fr.sweepOrder) + capacityBytes(fr.faceProjected) +
@@ -286,7 +290,11 @@ std::unique_ptr<Renderer> makeZSweep(Options& options) {
   const ZSweepFlush policy =
       flush == "vertex" ? ZSweepFlush::EveryVertex : (flush == "end" ? ZSweepFlush::End : ZSweepFlush::Target);
   const int bands = int(options.takeInt("bands", 0, 0, 4096));
-  return std::make_unique<ZSweepRenderer>(policy, bands);
+  const int bandPixels = int(options.takeInt("bandPixels", 0, 0, 1 << 28));
+  if (bands > 0 && bandPixels > 0)
+    throw InputError("--option bands=" + std::to_string(bands) + " and --option bandPixels=" +
+                     std::to_string(bandPixels) + ": give one of them (bands fixes the count, bandPixels the size)");
+  return std::make_unique<ZSweepRenderer>(policy, bands, bandPixels);
 }
 
 }  // namespace umvr

@@ -21,9 +21,11 @@ enum class ZSweepFlush { Target, EveryVertex, End };
 
 class ZSweepRenderer final : public Renderer {
  public:
-  // bands: rows bands swept one after the other (README.md, Bands); 0 is one band on one
-  // thread (the paper's whole-screen sweep) and four per thread on more.
-  explicit ZSweepRenderer(ZSweepFlush flush = ZSweepFlush::Target, int bands = 0) : flush_(flush), bands_(bands) {}
+  // bands: row bands swept one after the other (README.md, Bands); 0 is one band on one
+  // thread (the paper's whole-screen sweep) and four per thread on more. bandPixels > 0:
+  // bands of bandPixels / width rows instead (at least one; the last may be shorter).
+  explicit ZSweepRenderer(ZSweepFlush flush = ZSweepFlush::Target, int bands = 0, int bandPixels = 0)
+      : flush_(flush), bands_(bands), bandPixels_(bandPixels) {}
   std::string_view name() const override { return "zsweep"; }
   Capabilities capabilities() const override { return {true, true, true, true}; }
   void prepare(const Mesh& mesh, CountingResource& memory) override;
@@ -73,6 +75,7 @@ class ZSweepRenderer final : public Renderer {
 
   ZSweepFlush flush_;
   int bands_;
+  int bandPixels_;
   const Mesh* mesh_ = nullptr;
   std::unique_ptr<zsweep::FaceTable> faces_;
   std::unique_ptr<Frame> frame_;
@@ -80,7 +83,9 @@ class ZSweepRenderer final : public Renderer {
 };
 
 // Options: flush=target (default, the paper's target-z) | vertex | end; bands=N (0..4096,
-// default 0: the paper's whole screen on one thread, 4 bands per thread on more).
+// default 0: the paper's whole screen on one thread, 4 bands per thread on more); bandPixels=N
+// (0..2^28, default 0: off): bands of N / width rows, as many as the image needs (not with
+// bands; README.md, Bands).
 std::unique_ptr<Renderer> makeZSweep(Options& options);
 
 }  // namespace umvr

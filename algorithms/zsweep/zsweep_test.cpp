@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../common/error.h"
 #include "../common/hard_scenes.h"
@@ -158,15 +160,26 @@ TEST(ZSweep, BandsGiveTheImageOfTheWholeScreenSweep) {
     ZSweepRenderer one(ZSweepFlush::Target, 1);
     one.prepare(scene.mesh, wholeMemory);
     one.render(scene.view, integrator, whole, wholeStats);
-    for (const int bands : {2, 5, 64}) {
-      SCOPED_TRACE(bands);
+    const int width = scene.view.imageWidth, height = scene.view.imageHeight;
+    // bands=N fixes the count, bandPixels=N the size (the count follows the image): N / width
+    // rows, at least one.
+    for (const auto& [option, bands] : std::vector<std::pair<std::string, int>>{
+             {"bands=2", 2},
+             {"bands=5", 5},
+             {"bands=64", 64},
+             {"bandPixels=1", height},
+             {"bandPixels=" + std::to_string(7 * width + width - 1), (height + 6) / 7},
+             {"bandPixels=" + std::to_string((height - 1) * width), 2}}) {
+      SCOPED_TRACE(option);
       CountingResource memory;
-      auto banded = createRenderer("zsweep", Options::parse({"bands=" + std::to_string(bands)}));
+      auto banded = createRenderer("zsweep", Options::parse({option}));
       banded->prepare(scene.mesh, memory);
       Image image(scene.view.imageWidth, scene.view.imageHeight);
       FrameStats stats;
       banded->render(scene.view, integrator, image, stats);
       ASSERT_EQ(image.data(), whole.data());
+      EXPECT_EQ(stats.extra.at("bands"), std::min(bands, height));
+      EXPECT_EQ(wholeStats.extra.at("bands"), 1);
       EXPECT_EQ(stats.segments, wholeStats.segments);
       EXPECT_EQ(stats.degenerateEvents, wholeStats.degenerateEvents);
       EXPECT_EQ(stats.extra.at("unitsInserted"), wholeStats.extra.at("unitsInserted"));
@@ -182,17 +195,30 @@ TEST(ZSweep, BandsGiveTheImageOfTheWholeScreenSweep) {
 }
 
 TEST(ZSweep, RejectsBadBands) {
-  for (const char* bad : {"bands=-1", "bands=4097", "bands=two", "bands=", "bands=2x"}) {
-    SCOPED_TRACE(bad);
+  // Each bad option list, and the text its error must hold (the option it names).
+  const std::vector<std::pair<std::vector<std::string>, std::string>> bad = {
+      {{"bands=-1"}, "--option bands="},
+      {{"bands=4097"}, "--option bands="},
+      {{"bands=two"}, "--option bands="},
+      {{"bands="}, "--option bands="},
+      {{"bands=2x"}, "--option bands="},
+      {{"bandPixels=-1"}, "--option bandPixels="},
+      {{"bandPixels=268435457"}, "--option bandPixels="},
+      {{"bandPixels=1.5"}, "--option bandPixels="},
+      {{"bandPixels="}, "--option bandPixels="},
+      // Both at once would leave one of them silently unused.
+      {{"bands=4", "bandPixels=16384"}, "bands=4 and --option bandPixels=16384"}};
+  for (const auto& [options, message] : bad) {
+    SCOPED_TRACE(options.back());
     try {
-      createRenderer("zsweep", Options::parse({bad}));
+      createRenderer("zsweep", Options::parse(options));
       ADD_FAILURE() << "accepted";
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("--option bands="), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
     }
   }
-  EXPECT_NO_THROW(createRenderer("zsweep", Options::parse({"bands=0"})));
-  EXPECT_NO_THROW(createRenderer("zsweep", Options::parse({"bands=4096"})));
+  for (const char* good : {"bands=0", "bands=4096", "bandPixels=0", "bandPixels=268435456"})
+    EXPECT_NO_THROW(createRenderer("zsweep", Options::parse({good}))) << good;
 }
 
 TEST(ZSweep, EarlyTerminationStopsCompositing) {

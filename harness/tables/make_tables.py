@@ -14,8 +14,8 @@ import statistics
 from pathlib import Path
 
 from paper_io import PAPER_MACHINE, PAPER_NAME, load_paper, paper_ratio
-from results_io import ALGORITHMS, DATASET_ORDER, DISPLAY, context_line, datasets_of, fail, index, load, mb, pixels, \
-    sizes_of
+from results_io import ALGORITHMS, DATASET_ORDER, DISPLAY, columns, context_line, datasets_of, display, fail, index, \
+    load, mb, pixels, sizes_of
 
 
 def header(title, raw_dir, runs):
@@ -194,12 +194,12 @@ def host_speed_note(runs):
 def ratio_table(runs, value_fn, unit_name, unit_fmt, measure, paper, mark=lambda run: ""):
     """Rows dataset x size (ours and the paper's); VF-Ray in absolute units, the others as % of
     VF-Ray, each cell "ours (paper: the paper's)" when the paper has the row; mark(run) is
-    appended to a measured cell."""
-    idx = index(runs)
-    algos = [a for a in ALGORITHMS if any(k[0] == a for k in idx)]
-    others = [a for a in algos if a != "vfray"]
+    appended to a measured cell. A variant (runs with options) is a column of its own after
+    its algorithm's."""
+    idx = index(runs, variants=True)
+    others = [a for a in columns(idx) if a != "vfray"]
     table = (paper or {}).get(measure) or {} if measure else {}
-    cols = ["Dataset", "Image", f"VF-Ray ({unit_name})"] + [f"{DISPLAY[a]} (% of VF-Ray)" for a in others]
+    cols = ["Dataset", "Image", f"VF-Ray ({unit_name})"] + [f"{display(a)} (% of VF-Ray)" for a in others]
     out = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     ours = datasets_of(runs)
     named = {PAPER_NAME.get(d, d) for d in ours}

@@ -10,36 +10,42 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from results_io import ALGORITHMS, datasets_of, fail, git_shas, index, load, mb, sizes_of  # noqa: E402
+from results_io import ALGORITHMS, columns, datasets_of, fail, git_shas, index, load, mb, sizes_of  # noqa: E402
 
 HEADING = "## Measured in the matrix"
 OLD_HEADINGS = ("## Measured in the quick matrix",)
 
 
 def section(algo, runs, raw_dir, config_note):
-    idx = index(runs)
+    idx = index(runs, variants=True)
+    # The algorithm's own runs, then each variant's (a matrix's option sets) in a column of its own.
+    mine = [c for c in columns(idx) if c.split(" ")[0] == algo]
+    options = mine != [algo]
     unit = "segment" if algo == "zsweep" else "cell step"
     rows = []
     for ds in datasets_of(runs):
         for size in sizes_of(runs):
-            r = idx.get((algo, ds, size))
-            if not r or r["status"] != "ok":
-                continue
-            j = r["json"]
-            cpu = j["renderCpuSeconds"]["median"]
-            steps = j["frame"]["segments" if algo == "zsweep" else "cellSteps"]
-            ns = f"{1e9 * cpu / steps:.0f}" if steps else "–"
-            side = size.split("x")[0]
-            rows.append(f"| {ds} | {side}² | {j['renderSeconds']['median']:.3f} | {cpu:.3f} | {ns} | "
-                        f"{mb(j['heap']['peakBytes']):.1f} |")
+            for column in mine:
+                r = idx.get((column, ds, size))
+                if not r or r["status"] != "ok":
+                    continue
+                j = r["json"]
+                cpu = j["renderCpuSeconds"]["median"]
+                steps = j["frame"]["segments" if algo == "zsweep" else "cellSteps"]
+                ns = f"{1e9 * cpu / steps:.0f}" if steps else "–"
+                side = size.split("x")[0]
+                named = f" {' '.join(r['options']) or 'default'} |" if options else ""
+                rows.append(f"| {ds} | {side}² |{named} {j['renderSeconds']['median']:.3f} | {cpu:.3f} | {ns} | "
+                            f"{mb(j['heap']['peakBytes']):.1f} |")
     if not rows:
         return None
+    head = "| dataset | image |" + (" options |" if options else "")
     return [HEADING, "",
             f"Written by `harness/tables/readme_tables.py` from `{raw_dir}` (git {', '.join(git_shas(runs))}, "
             f"{config_note}); see `results/table2.md` / `results/table3.md` for the comparison with the other "
             "algorithms. Where this README quotes other timings above, these supersede them.", "",
-            f"| dataset | image | render wall s | render CPU s | ns per {unit} (CPU) | peak heap MB |",
-            "|---|---|---|---|---|---|"] + rows
+            f"{head} render wall s | render CPU s | ns per {unit} (CPU) | peak heap MB |",
+            "|---|---|" + ("---|" if options else "") + "---|---|---|---|"] + rows
 
 
 def main():

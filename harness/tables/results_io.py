@@ -83,13 +83,38 @@ def sizes_of(runs):
     return sorted({r["size"] for r in runs if not r["cachegrind"]}, key=pixels)
 
 
-def index(runs):
-    """(algorithm, dataset, size) -> run, for the plain (not cachegrind) runs without options."""
+def label(run):
+    """A run's column: its algorithm, followed by the options it ran with when it is a variant
+    (a matrix's "options" sets, e.g. "zsweep bandPixels=16384")."""
+    return " ".join([run["algorithm"]] + list(run["options"]))
+
+
+def display(column):
+    """The printed name of a column of label(): "ZSweep (bandPixels=16384)"."""
+    algorithm, *options = column.split(" ")
+    name = DISPLAY.get(algorithm, algorithm)
+    return f"{name} ({', '.join(options)})" if options else name
+
+
+def columns(idx):
+    """The algorithm columns of an index(..., variants=True), in ALGORITHMS order, each
+    algorithm's variants right after it."""
+    present = {k[0] for k in idx}
+    out = []
+    for a in ALGORITHMS:
+        out += [a] if a in present else []
+        out += sorted(c for c in present if c.split(" ")[0] == a and c != a)
+    return out
+
+
+def index(runs, variants=False):
+    """(algorithm, dataset, size) -> run, for the plain (not cachegrind) runs without options;
+    with variants, the runs with options too, under their label()."""
     out = {}
     for r in runs:
-        if r["cachegrind"] or r["options"]:
+        if r["cachegrind"] or (r["options"] and not variants):
             continue
-        out[(r["algorithm"], r["dataset"], r["size"])] = r
+        out[(label(r), r["dataset"], r["size"])] = r
     return out
 
 
