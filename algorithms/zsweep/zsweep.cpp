@@ -44,9 +44,9 @@
 //  - Orthographic views only, double precision; faces are triangles (a hex quad split along
 //    the diagonal through its smallest vertex id, ARCHITECTURE.md §2).
 //  - Bands and threads (not in the paper): bands=N, bandPixels=N or --threads N cut the image
-//    into bands of rows; each band sweeps every vertex in the shared order and projects only into its own
-//    pixels, with its own pixel lists (README.md, Bands and threads). The default on one
-//    thread is one band: the paper's sweep.
+//    into bands of rows; each band sweeps every vertex in the shared order and projects only
+//    into its own pixels, with its own pixel lists (README.md, Bands and threads). The
+//    default on one thread is one band: the paper's sweep.
 #include "zsweep.h"
 
 #include <algorithm>
