@@ -19,7 +19,7 @@ OLD_HEADINGS = ("## Measured in the quick matrix",)
 def section(algo, runs, raw_dir, config_note):
     idx = index(runs, variants=True)
     # The algorithm's own runs, then each variant's (a matrix's option sets) in a column of its own.
-    mine = [c for c in columns(idx) if c.split(" ")[0] == algo]
+    mine = columns(idx, of=algo)
     options = mine != [algo]
     unit = "segment" if algo == "zsweep" else "cell step"
     rows = []

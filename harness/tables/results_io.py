@@ -96,12 +96,12 @@ def display(column):
     return f"{name} ({', '.join(options)})" if options else name
 
 
-def columns(idx):
+def columns(idx, of=None):
     """The algorithm columns of an index(..., variants=True), in ALGORITHMS order, each
-    algorithm's variants right after it."""
+    algorithm's variants right after it; with `of`, that algorithm's only."""
     present = {k[0] for k in idx}
     out = []
-    for a in ALGORITHMS:
+    for a in ALGORITHMS if of is None else [of]:
         out += [a] if a in present else []
         out += sorted(c for c in present if c.split(" ")[0] == a and c != a)
     return out
